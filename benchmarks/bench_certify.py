@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import linprog
 
 from symclosure import Verdict, certify
-from symclosure.linalg import rank
+from symclosure.exact.linalg import rank
 
 SIZES = [(6, 8), (15, 20), (30, 40), (60, 100)]
 

@@ -28,7 +28,7 @@ from scipy.optimize import linprog
 
 sys.path.insert(0, ".")
 from symclosure import certify  # noqa: E402
-from symclosure.interval import enclose, rational_approximation  # noqa: E402
+from symclosure.exact.interval import enclose, rational_approximation  # noqa: E402
 
 
 def entry(a: int, kind: str):

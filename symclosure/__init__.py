@@ -1,36 +1,66 @@
 """symclosure: exact, certified form-closure of grasps, underactuated hands included.
 
+The layers, in the order data flows (docs/architecture.rst):
+
+* :mod:`symclosure.exact` — exact parsing, FLINT linear algebra, Arb balls and
+  the one sign/zero oracle;
+* :mod:`symclosure.model` — hands and grasps: J, X, K, P, S and M (eq. 11-35);
+* :mod:`symclosure.core` — first order: the verdict and its certificate (eq. 36-38);
+* :mod:`symclosure.order2` — constraint functions and the exact second-order test;
+* :mod:`symclosure.verify` — the independent verifier (shares no code with the rest);
+* :mod:`symclosure.catalogue`, :mod:`symclosure.latex`, :mod:`symclosure.report`,
+  :mod:`symclosure.plot` and :mod:`symclosure.cli` — what users read.
+
+The names below are loaded on first use (PEP 562), so ``import symclosure``
+is fast and ``symclosure --version`` imports no solver.
+
 >>> from symclosure import certify
 >>> certify([[1], [-1]], columns=["u_x"]).verdict.value   # Fig. 3a
 'form-closed'
 """
 
-from .certificate import Certificate, Certification, FreeCone, Verdict
-from .checker import CheckResult, check_report
-from .closure import certify
-from .exceptions import (
-    CertificateError,
-    FloatInputError,
-    InputError,
-    ShapeError,
-    SymclosureError,
-    UnsupportedEntryError,
-)
+from __future__ import annotations
 
-__all__ = [
-    "Certificate",
-    "CertificateError",
-    "Certification",
-    "CheckResult",
-    "FloatInputError",
-    "FreeCone",
-    "InputError",
-    "ShapeError",
-    "SymclosureError",
-    "UnsupportedEntryError",
-    "Verdict",
-    "certify",
-    "check_report",
-]
+import importlib
 
-__version__ = "0.1.0"
+from symclosure import _legacy
+
+__version__ = "0.2.0"
+
+#: public name -> the module that defines it
+_HOMES = {
+    "Certificate": "symclosure.core.certificate",
+    "Certification": "symclosure.core.certificate",
+    "FreeCone": "symclosure.core.certificate",
+    "Undecided": "symclosure.core.certificate",
+    "Verdict": "symclosure.core.certificate",
+    "certify": "symclosure.core.dispatch",
+    "CheckResult": "symclosure.verify.result",
+    "check_report": "symclosure.verify.rational",
+    "CertificateError": "symclosure.errors",
+    "FloatInputError": "symclosure.errors",
+    "InputError": "symclosure.errors",
+    "LimitError": "symclosure.errors",
+    "NotAlgebraicError": "symclosure.errors",
+    "ShapeError": "symclosure.errors",
+    "SignUndecidable": "symclosure.errors",
+    "SymclosureError": "symclosure.errors",
+    "UnsupportedEntryError": "symclosure.errors",
+}
+
+__all__ = sorted(_HOMES)
+
+_legacy.install()
+
+
+def __getattr__(name: str):
+    home = _HOMES.get(name)
+    if home is None:
+        raise AttributeError(f"module 'symclosure' has no attribute {name!r}")
+    value = getattr(importlib.import_module(home), name)
+    globals()[name] = value  # later look-ups skip this function
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_HOMES))

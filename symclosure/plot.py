@@ -4,7 +4,7 @@ For a grasp with g <= 3 motion components, each row :math:`m_i` of M forbids
 the open half-space :math:`\\{\\dot w : m_i \\dot w < 0\\}`; the permitted cone
 is what is left (eq. 36-38). :func:`plot_system` draws, for the configuration
 :math:`w_0` and (optionally) the neighbour configurations of the §V study
-(:mod:`symclosure.higher_order`), one panel each:
+(:mod:`symclosure.order2.neighbours`), one panel each:
 
 * g = 1: the line of motions, forbidden parts marked;
 * g = 2: the plane, each forbidden half-plane shaded in its own colour;
@@ -31,9 +31,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import sympy  # noqa: E402
 
-from .exceptions import InputError  # noqa: E402
+from symclosure import limits
+from symclosure.errors import InputError  # noqa: E402
 
-__all__ = ["PLOT_STEP", "add_plot_arguments", "plot_command", "plot_matrices", "plot_system"]
+__all__ = ["PLOT_STEP", "plot_command", "plot_matrices", "plot_system"]
 
 _COLOURS = ["tab:blue", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray"]
 
@@ -165,12 +166,12 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "") -> list[Pa
 
     ``path`` may be a single file name or a list of them (``.png``, ``.pdf``).
     An unknown suffix, a missing directory or a place that cannot be written
-    raises :class:`~symclosure.exceptions.InputError` naming the path.
+    raises :class:`~symclosure.errors.InputError` naming the path.
 
     >>> plot_matrices([("M", [[1]], [], [], [])], ["c"], ["x"], "/nonexistent/dir/x.png")
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.InputError: plot: /nonexistent/dir/x.png: the directory /nonexistent/dir does not exist
+    symclosure.errors.InputError: plot: /nonexistent/dir/x.png: the directory /nonexistent/dir does not exist
     """
     g = len(columns)
     if g > 3:
@@ -218,17 +219,17 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "") -> list[Pa
 
 #: Neighbour step of the pictures: larger than the study's 1/100 so that the permitted
 #: cone at a neighbour is visible (the paper's Figs. 12-13 exaggerate it too).
-PLOT_STEP = sympy.Rational(1, 5)
+PLOT_STEP = sympy.Rational(limits.PLOT_STEP.numerator, limits.PLOT_STEP.denominator)
 
 
 def plot_system(system, path, *, neighbours: bool = True, step=PLOT_STEP) -> list[Path]:
-    """Figs. 11-13 for a :class:`~symclosure.constraints.ConstraintSystem`: w0 and its neighbours.
+    """Figs. 11-13 for a :class:`~symclosure.order2.constraints.ConstraintSystem`: w0 and its neighbours.
 
     The neighbours are :math:`w_0 \\pm` ``step`` :math:`v` (default :data:`PLOT_STEP`).
     """
-    from .certificate import Undecided
-    from .closure import certify
-    from .higher_order import neighbour_study
+    from symclosure.core.certificate import Undecided
+    from symclosure.core.dispatch import certify
+    from symclosure.order2.neighbours import neighbour_study
 
     M = system.matrix()
     first = certify(sympy.Matrix(M), columns=system.columns, rows=system.names)
@@ -247,17 +248,6 @@ def plot_system(system, path, *, neighbours: bool = True, step=PLOT_STEP) -> lis
             panels.append((f"w0 {sgn} {sympy.sstr(h.step)} v: {ret}", n.matrix, [], [],
                            [(-v, "tab:green", "back towards w0"), (v, "tab:red", "further away")]))
     return plot_matrices(panels, system.names, system.columns, path, suptitle=system.name)
-
-
-def add_plot_arguments(parser) -> None:
-    """Arguments of ``symclosure plot FILE [--at NAME=VALUE ...] -o OUT.png [-o OUT.pdf]``."""
-    parser.add_argument("file", help="a constraint-system file (docs/higher_order.rst) or a model file")
-    parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
-                        help="configuration to draw (exact values, e.g. u_x=1/2)")
-    parser.add_argument("-o", "--output", action="append", required=True, metavar="FILE",
-                        help="output file, .png or .pdf (repeat for both)")
-    parser.add_argument("--no-neighbours", action="store_true", help="draw w0 only, not the §V neighbours")
-    parser.add_argument("--step", default=PLOT_STEP, help="step of the neighbour configurations (default 1/5)")
 
 
 def _is_system_file(path) -> bool:
@@ -279,14 +269,14 @@ def _is_system_file(path) -> bool:
 def plot_command(args) -> int:
     """Run ``symclosure plot``; prints the files written."""
     if _is_system_file(args.file):
-        from .second_order import system_at
+        from symclosure.order2.second_order import system_at
 
         system = system_at(args.file, args.at)
         paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=args.step)
     else:  # a hand model file: M at the configuration (no constraint functions, so no neighbours)
-        from .certificate import Undecided
-        from .closure import certify
-        from .model.modelfile import load, parse_assignments
+        from symclosure.core.certificate import Undecided
+        from symclosure.core.dispatch import certify
+        from symclosure.model.modelfile import load, parse_assignments
 
         model = load(args.file)
         gm = model.matrix

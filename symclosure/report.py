@@ -1,10 +1,10 @@
-"""Readable reports of a :class:`~symclosure.certificate.Certification`."""
+"""Readable reports of a :class:`~symclosure.core.certificate.Certification`."""
 
 from __future__ import annotations
 
 from fractions import Fraction
 
-from .certificate import Certification, Undecided, Verdict
+from symclosure.core.certificate import Certification, Undecided, Verdict
 
 __all__ = ["describe_direction", "summary", "undecided_summary"]
 
@@ -27,7 +27,7 @@ def _products(result: Certification, v) -> str:
         return _vec([sum((a * b for a, b in zip(row, v)), Fraction(0)) for row in result.matrix])
     if any(x is None for x in v):
         return "(solved entries: proved by ball arithmetic)"
-    from .interval import enclose
+    from symclosure.exact.interval import enclose
 
     out = []
     for row in result.matrix:
@@ -101,7 +101,7 @@ def summary(result: Certification, title: str = "") -> str:
 
 
 def undecided_summary(answer: Undecided, title: str = "") -> str:
-    """The report of an :class:`~symclosure.certificate.Undecided` answer (not a verdict).
+    """The report of an :class:`~symclosure.core.certificate.Undecided` answer (not a verdict).
 
     >>> print(undecided_summary(Undecided(reason="M is degenerate", needs="exact entries", precision=4096)))
     undecided (no verdict): the input is not exact enough to decide

@@ -6,8 +6,10 @@ from pathlib import Path
 import pytest
 
 from symclosure import InputError
-from symclosure.constraints import load_system, system_from_text
-from symclosure.plot import add_plot_arguments, plot_command, plot_matrices, plot_system
+from symclosure.order2.constraints import system_from_text
+from symclosure.order2.systemfile import load_system
+from symclosure.cli.plot import add_arguments as add_plot_arguments
+from symclosure.plot import plot_command, plot_matrices, plot_system
 
 ROOT = Path(__file__).resolve().parents[1]
 SECOND = ROOT / "derivations" / "second_order"

@@ -11,9 +11,9 @@ See :doc:`/models` for the model-file schema. The pieces, following §III.B:
 * :mod:`.modelfile` — TOML model files; :mod:`.commands` — the CLI entry points.
 """
 
-from .contacts import Contact
-from .fingers import Finger, Joint, closed_form_jacobian, finger_jacobian, phalanx_frames, rotation
-from .hand import (
+from symclosure.model.contacts import Contact
+from symclosure.model.fingers import Finger, Joint, closed_form_jacobian, finger_jacobian, phalanx_frames, rotation
+from symclosure.model.hand import (
     Grasp,
     GraspMatrix,
     Hand,
@@ -23,9 +23,9 @@ from .hand import (
     projection_matrix,
     selection_matrix,
 )
-from .objects import GraspedObject, contact_row
-from .quantities import Angle, angle
-from .transmission import (
+from symclosure.model.objects import GraspedObject, contact_row
+from symclosure.model.quantities import Angle, angle
+from symclosure.model.transmission import (
     FingerDrive,
     HandClass,
     Link,

@@ -17,13 +17,11 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..exceptions import InputError
-from .modelfile import Model, load, parse_assignments
+from symclosure.errors import InputError
+from symclosure.model.modelfile import Model, load, parse_assignments
 
 __all__ = [
     "FingerForces",
-    "add_forces_arguments",
-    "add_show_arguments",
     "forces_command",
     "is_model_file",
     "load_grasp_matrix",
@@ -54,7 +52,7 @@ def load_grasp_matrix(path: str, at: list[str]) -> tuple[sympy.Matrix, list[str]
 
     Raises
     ------
-    symclosure.exceptions.InputError
+    symclosure.errors.InputError
         Bad file, bad ``--at`` assignment, missing coordinate, loops that do not close.
     """
     model = load(path)
@@ -62,21 +60,12 @@ def load_grasp_matrix(path: str, at: list[str]) -> tuple[sympy.Matrix, list[str]
     try:
         M = gm.at(_configuration(model, at))
     except Exception as exc:  # name the file in configuration errors
-        from ..exceptions import InputError
+        from symclosure.errors import InputError
 
         if isinstance(exc, InputError) and not str(exc).startswith(str(path)):
             raise type(exc)(f"{path}: {exc}") from None
         raise
     return M, list(gm.columns), list(gm.rows)
-
-
-def add_show_arguments(parser) -> None:
-    """Arguments of ``symclosure show``."""
-    parser.add_argument("file", help="a model file (.toml)")
-    parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
-                        help="configuration coordinate, e.g. theta_1_1=30deg, x_1=-1/2, theta_2=tan_half:1/3 "
-                             "(repeat or separate by commas); defaults to the file's [configuration]")
-    parser.add_argument("--symbolic", action="store_true", help="print only the symbolic matrices")
 
 
 def _block(title: str, matrix, columns=None) -> str:
@@ -165,9 +154,9 @@ def parse_torques(items, path: str = "") -> dict[str, tuple]:
     >>> parse_torques(["f1=1,x"], "hand.toml")
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.InputError: hand.toml: --torques f1[1]: unknown name 'x' in 'x'; ...
+    symclosure.errors.InputError: hand.toml: --torques f1[1]: unknown name 'x' in 'x'; ...
     """
-    from .quantities import exact_expr
+    from symclosure.model.quantities import exact_expr
 
     pre = f"{path}: " if path else ""
     out = {}
@@ -191,8 +180,8 @@ def parse_torques(items, path: str = "") -> dict[str, tuple]:
 
 def _finger_at(model: Model, finger, drive, conf: dict, given: set) -> tuple[dict, dict]:
     """The finger's configuration for :func:`finger_forces` (``theta_j``, ``psi_j``) and by the hand's names."""
-    from .fourbar import HalfTangent
-    from .quantities import Angle, angle
+    from symclosure.model.fourbar import HalfTangent
+    from symclosure.model.quantities import Angle, angle
 
     names = [(f"theta_{j}", jt.name) for j, jt in enumerate(finger.joints, start=1)]
     names += sorted(drive.coordinates.items())
@@ -210,7 +199,7 @@ def _finger_at(model: Model, finger, drive, conf: dict, given: set) -> tuple[dic
 
 def _finger_locations(model: Model, finger) -> tuple:
     """:math:`k_1..k_n` from the contacts on the finger's phalanges (every phalanx must touch: J square)."""
-    from .forces import exact_sign
+    from symclosure.model.forces import exact_sign
 
     ks = []
     for i in range(1, finger.n + 1):
@@ -248,7 +237,7 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
 
     Raises
     ------
-    symclosure.exceptions.InputError
+    symclosure.errors.InputError
         Unknown finger or coordinate, bad number, wrong torque count, a phalanx without
         a contact, a configuration that does not close the loops, a singular J or T.
 
@@ -257,8 +246,8 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
     >>> [(r.finger, r.result.forces) for r in model_forces(fig4, torques=["f1=1,1/5"], finger="f1")]
     [('f1', (-12/25, 7/10))]
     """
-    from .forces import finger_forces
-    from .objects import pose_symbols
+    from symclosure.model.forces import finger_forces
+    from symclosure.model.objects import pose_symbols
 
     model = load(path)
     hand = model.grasp.hand
@@ -314,25 +303,12 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
     return out
 
 
-def add_forces_arguments(parser) -> None:
-    """Arguments of ``symclosure forces``."""
-    parser.add_argument("file", metavar="MODEL", help="a model file (.toml)")
-    parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
-                        help="configuration coordinate, e.g. theta_2_1=tan_half:1/3 or psi_1_1=30deg (repeat or "
-                             "separate by commas); defaults to the file's [configuration]")
-    parser.add_argument("--torques", action="append", default=[], metavar="FINGER=T_a,T_2,...",
-                        help="input torques of a finger: the actuator torque T_a then the spring torques T_2..T_n "
-                             "(closing sense positive; a spring that resists closing is negative), e.g. "
-                             "f1=1,-1/10,-1/10; repeat per finger; default 1,0,...,0")
-    parser.add_argument("--finger", metavar="NAME", default=None, help="analyse only this finger")
-
-
 def forces_command(args) -> int:
     """``symclosure forces``: exact contact forces of every driven finger and the phalanges that eject.
 
     Exit status 0 whatever the forces (an ejection is a result, not an error).
     """
-    from .forces import forces_report
+    from symclosure.model.forces import forces_report
 
     results = model_forces(args.file, args.at, args.torques, args.finger)
     model = load(args.file)

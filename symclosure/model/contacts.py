@@ -12,7 +12,7 @@ Contact(name='c1', finger='f1', phalanx=2, location=1/2, offset=0, normal=None, 
 >>> Contact("p", point=(0, 0, 0))
 Traceback (most recent call last):
   ...
-symclosure.exceptions.InputError: contact p: a palm contact needs a normal (towards the object) in the palm frame
+symclosure.errors.InputError: contact p: a palm contact needs a normal (towards the object) in the palm frame
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..exceptions import InputError, ShapeError
-from .quantities import exact_expr
+from symclosure.errors import InputError, ShapeError
+from symclosure.model.quantities import exact_expr
 
 __all__ = ["Contact"]
 

@@ -31,8 +31,8 @@ from fractions import Fraction
 
 import sympy
 
-from ..exceptions import FloatInputError, InputError
-from .quantities import Angle, cos_sin
+from symclosure.errors import FloatInputError, InputError
+from symclosure.model.quantities import Angle, cos_sin
 
 __all__ = ["CompiledMatrix"]
 

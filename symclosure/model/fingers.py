@@ -30,8 +30,8 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from ..exceptions import InputError, ShapeError
-from .quantities import Angle, angle, cos_sin, exact_expr
+from symclosure.errors import InputError, ShapeError
+from symclosure.model.quantities import Angle, angle, cos_sin, exact_expr
 
 __all__ = [
     "Finger",
@@ -120,7 +120,7 @@ class Finger:
     >>> Finger("f", (Joint("a"),), lengths=(-1,))
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.InputError: finger f: lengths[0] = -1; expected a length >= 0
+    symclosure.errors.InputError: finger f: lengths[0] = -1; expected a length >= 0
     """
 
     name: str
@@ -171,7 +171,7 @@ class Finger:
         >>> [j.name for j in Finger.planar_revolute("1", (1, 1)).joints]
         Traceback (most recent call last):
           ...
-        symclosure.exceptions.InputError: finger '1': the name must be an identifier such as 'f1'
+        symclosure.errors.InputError: finger '1': the name must be an identifier such as 'f1'
         >>> [j.name for j in Finger.planar_revolute("f1", (1, 1)).joints]
         ['theta_1_f1', 'theta_2_f1']
         """

@@ -53,11 +53,11 @@ from typing import Mapping
 
 import sympy
 
-from ..exceptions import InputError, ShapeError, UnsupportedEntryError
-from .fourbar import FourBarFinger, _configuration, _exact_simplify, _is_zero, exact_value
-from .fourbar import actuation_row as fourbar_row
-from .tendon import PulleyFinger
-from .tendon import actuation_row as tendon_row
+from symclosure.errors import InputError, ShapeError, UnsupportedEntryError
+from symclosure.model.fourbar import FourBarFinger, _configuration, _exact_simplify, _is_zero, exact_value
+from symclosure.model.fourbar import actuation_row as fourbar_row
+from symclosure.model.tendon import PulleyFinger
+from symclosure.model.tendon import actuation_row as tendon_row
 
 __all__ = [
     "ContactForces",
@@ -187,7 +187,7 @@ def finger_forces(finger, locations, at: Mapping, torques, lengths=None) -> Cont
     lengths : sequence, optional
         Phalanx lengths; required for a PulleyFinger (a FourBarFinger has its own).
     """
-    from .fingers import Finger, finger_jacobian  # B1's general planar Jacobian (eq. 11-14)
+    from symclosure.model.fingers import Finger, finger_jacobian  # B1's general planar Jacobian (eq. 11-14)
 
     if isinstance(finger, FourBarFinger):
         row = fourbar_row(finger, at)

@@ -86,8 +86,8 @@ from typing import Mapping
 
 import sympy
 
-from ..exceptions import FloatInputError, InputError, ShapeError, UnsupportedEntryError
-from ..numbers import parse_exact, parse_expression
+from symclosure.errors import FloatInputError, InputError, ShapeError, UnsupportedEntryError
+from symclosure.exact.parse import parse_exact, parse_expression
 
 __all__ = [
     "FourBarFinger",
@@ -116,7 +116,7 @@ def exact_value(value, where: str, *, symbolic: bool = True) -> sympy.Expr:
     >>> exact_value(0.5, "l_1")
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.FloatInputError: l_1: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
+    symclosure.errors.FloatInputError: l_1: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
     """
     if isinstance(value, bool):
         raise InputError(f"{where}: got the boolean {value!r}; expected an exact number")

@@ -33,13 +33,13 @@ from typing import Mapping
 
 import sympy
 
-from ..exceptions import InputError
-from .contacts import Contact
-from .evaluate import CompiledMatrix
-from .fingers import Finger, finger_jacobian, phalanx_point
-from .objects import GraspedObject, contact_row, pose_symbols
-from .quantities import Angle, angle, exact_expr
-from .transmission import (
+from symclosure.errors import InputError
+from symclosure.model.contacts import Contact
+from symclosure.model.evaluate import CompiledMatrix
+from symclosure.model.fingers import Finger, finger_jacobian, phalanx_point
+from symclosure.model.objects import GraspedObject, contact_row, pose_symbols
+from symclosure.model.quantities import Angle, angle, exact_expr
+from symclosure.model.transmission import (
     HandClass,
     Transmission,
     hand_class,

@@ -25,7 +25,7 @@ Matrix([[1, -1]])
 >>> loads('[object]\nmotions = "planer"\n', "bad.toml")
 Traceback (most recent call last):
   ...
-symclosure.exceptions.InputError: bad.toml: top level: missing key 'contacts'
+symclosure.errors.InputError: bad.toml: top level: missing key 'contacts'
 """
 
 from __future__ import annotations
@@ -38,13 +38,13 @@ from pathlib import Path
 
 import sympy
 
-from ..exceptions import InputError
-from .contacts import Contact
-from .fingers import Finger, Joint, rotation
-from .hand import Grasp, GraspMatrix, Hand, constraint_matrix
-from .objects import PLANAR_MOTIONS, SPATIAL_MOTIONS, GraspedObject, pose_symbols
-from .quantities import angle, exact_expr
-from .transmission import LINK_KINDS, FingerDrive, Link, Member, Transmission, Unidirectional
+from symclosure.errors import InputError
+from symclosure.model.contacts import Contact
+from symclosure.model.fingers import Finger, Joint, rotation
+from symclosure.model.hand import Grasp, GraspMatrix, Hand, constraint_matrix
+from symclosure.model.objects import PLANAR_MOTIONS, SPATIAL_MOTIONS, GraspedObject, pose_symbols
+from symclosure.model.quantities import angle, exact_expr
+from symclosure.model.transmission import LINK_KINDS, FingerDrive, Link, Member, Transmission, Unidirectional
 
 __all__ = [
     "Model",
@@ -314,7 +314,7 @@ def loads(text: str, path: str = "<string>") -> Model:
     for i, td in enumerate(r.array(tr.get("tendon", []), "transmission.tendon")):
         key = f"transmission.tendon[{i}]"
         r.table(td, key, {"from", "finger", "radii"}, {"from", "finger", "radii"})
-        from . import tendon
+        from symclosure.model import tendon
 
         fname = r.string(td["finger"], f"{key}.finger", tuple(by_name))
         radii = tuple(r.expr(x, f"{key}.radii[{j}]") for j, x in enumerate(r.array(td["radii"], f"{key}.radii")))
@@ -353,7 +353,7 @@ def loads(text: str, path: str = "<string>") -> Model:
 
 
 def _four_bar(r: _Reader, fb: dict, key: str, fingers: dict, configuration: dict) -> FingerDrive:
-    from . import fourbar
+    from symclosure.model import fourbar
 
     fname = r.string(fb["finger"], f"{key}.finger", tuple(fingers))
     finger = fingers[fname]
@@ -370,7 +370,7 @@ def _four_bar(r: _Reader, fb: dict, key: str, fingers: dict, configuration: dict
     theta, psi = fourbar.joint_symbols(finger.n)
 
     def b2_angle(v):
-        from .quantities import Angle
+        from symclosure.model.quantities import Angle
         return fourbar.HalfTangent(v.tan_half) if isinstance(v, Angle) else v
 
     try:
@@ -407,7 +407,7 @@ def parse_assignments(items, where: str = "--at") -> dict[str, str]:
     >>> parse_assignments(["theta_1"])
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.InputError: --at 'theta_1': expected name=value, e.g. theta_1_1=30deg or x_1=1/2
+    symclosure.errors.InputError: --at 'theta_1': expected name=value, e.g. theta_1_1=30deg or x_1=1/2
     """
     out = {}
     for item in items or ():

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..exceptions import InputError
+from symclosure.errors import InputError
 
 __all__ = [
     "PLANAR_MOTIONS",
@@ -68,7 +68,7 @@ class GraspedObject:
     >>> GraspedObject(("u_x", "w"))
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.InputError: object.motions: unknown motion 'w'; expected a subset of u_x, u_y, u_z, psi_x, psi_y, psi_z
+    symclosure.errors.InputError: object.motions: unknown motion 'w'; expected a subset of u_x, u_y, u_z, psi_x, psi_y, psi_z
     """
 
     motions: tuple[str, ...] = SPATIAL_MOTIONS

@@ -1,7 +1,7 @@
 r"""Exact quantities of a model: numbers, expressions and angles, never floats.
 
 Text is read exactly: ``"0.1"`` is 1/10, ``"3/2"`` is 3/2, ``"sqrt(3)/2"`` is
-algebraic, through the whitelist of :func:`symclosure.numbers.parse_expression`
+algebraic, through the whitelist of :func:`symclosure.exact.parse.parse_expression`
 (plus the model's own symbols); nothing else is ever evaluated. Angles carry an
 explicit unit or are sympy expressions in radians:
 
@@ -18,7 +18,7 @@ explicit unit or are sympy expressions in radians:
 >>> exact_expr(0.5, "finger f1: lengths[0]")
 Traceback (most recent call last):
   ...
-symclosure.exceptions.FloatInputError: finger f1: lengths[0]: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
+symclosure.errors.FloatInputError: finger f1: lengths[0]: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
 """
 
 from __future__ import annotations
@@ -32,8 +32,8 @@ from typing import Mapping
 
 import sympy
 
-from ..exceptions import FloatInputError, InputError
-from ..numbers import parse_exact, parse_expression
+from symclosure.errors import FloatInputError, InputError
+from symclosure.exact.parse import parse_exact, parse_expression
 
 __all__ = [
     "Angle",
@@ -130,7 +130,7 @@ def angle(value, where: str = "angle", symbols: Mapping[str, sympy.Symbol] | Non
     >>> angle("30 degs", "--at theta_1")
     Traceback (most recent call last):
       ...
-    symclosure.exceptions.InputError: --at theta_1: unknown name 'degs' in '30 degs'; ... (angles are written '30 deg', 'pi/6' or 'tan_half:1/3')
+    symclosure.errors.InputError: --at theta_1: unknown name 'degs' in '30 degs'; ... (angles are written '30 deg', 'pi/6' or 'tan_half:1/3')
     """
     if isinstance(value, Angle):
         return value

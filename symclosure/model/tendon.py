@@ -45,8 +45,8 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..exceptions import InputError, ShapeError
-from .fourbar import exact_value, joint_symbols
+from symclosure.errors import InputError, ShapeError
+from symclosure.model.fourbar import exact_value, joint_symbols
 
 __all__ = [
     "PulleyFinger",

@@ -45,8 +45,8 @@ from typing import Mapping
 import networkx as nx
 import sympy
 
-from ..exceptions import InputError
-from .quantities import exact_expr
+from symclosure.errors import InputError
+from symclosure.model.quantities import exact_expr
 
 __all__ = [
     "LINK_KINDS",
@@ -206,7 +206,7 @@ def _drive_ratios(drive: FingerDrive, finger) -> tuple[list, list]:
     """Ratios of a finger drive on the finger's joints, and its loop-closure equations."""
     names = [j.name for j in finger.joints]
     if drive.kind == "four_bar":
-        from . import fourbar
+        from symclosure.model import fourbar
 
         theta, psi = fourbar.joint_symbols(drive.model.n)
         if drive.model.n != finger.n:
@@ -219,7 +219,7 @@ def _drive_ratios(drive: FingerDrive, finger) -> tuple[list, list]:
         row = fourbar.actuation_row(drive.model)
         closures = [F.xreplace(rename) for F in fourbar.loop_closure(drive.model)]
         return [sympy.sympify(c).xreplace(rename) for c in row], closures
-    from . import tendon
+    from symclosure.model import tendon
 
     if len(drive.model.radii) != 2 * finger.n:
         raise InputError(f"tendon drive of finger {finger.name}: {len(drive.model.radii)} radii, a finger of "

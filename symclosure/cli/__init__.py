@@ -1,0 +1,60 @@
+"""The ``symclosure`` command line: one module per subcommand.
+
+``symclosure certify FILE`` prints the verdict with its certificate;
+``symclosure check CERT.json --matrix FILE`` re-verifies a saved certificate;
+``symclosure derive MODEL.toml -o OUT.tex`` writes its LaTeX derivation;
+``symclosure audit CATALOGUE`` audits a hand catalogue against eq. 54;
+``show``, ``forces`` and ``plot`` read hand models and constraint systems.
+
+Exit status: 0 whatever the verdict, 1 when a saved certificate fails its
+check, 2 for bad input (a one-line message, never a traceback), 70 for an
+internal error. Building the parser imports no solver: each subcommand
+imports what it needs when it runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+
+from symclosure import __version__
+from symclosure.errors import CertificateError, SymclosureError
+
+__all__ = ["COMMANDS", "build_parser", "main"]
+
+#: the subcommands, each a module with ``HELP``, ``add_arguments(parser)`` and ``run(args)``
+COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="symclosure",
+        description="Exact, certified form-closure of grasps (Krut et al., IEEE T-RO 2010).",
+    )
+    parser.add_argument("--version", action="version", version=f"symclosure {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMANDS:
+        module = importlib.import_module(f"symclosure.cli.{name}")
+        p = sub.add_parser(name, help=module.HELP, description=module.HELP)
+        module.add_arguments(p)
+        p.set_defaults(run=module.run)
+    return parser
+
+
+def main(argv=None) -> int:
+    """Run the command line; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except CertificateError as exc:
+        print(f"symclosure: INTERNAL ERROR: {exc}", file=sys.stderr)
+        return 70
+    except SymclosureError as exc:
+        print(f"symclosure: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1

@@ -1,0 +1,7 @@
+"""``python -m symclosure.cli``."""
+
+import sys
+
+from symclosure.cli import main
+
+sys.exit(main())

@@ -1,0 +1,17 @@
+"""Options shared by several subcommands, defined once."""
+
+from __future__ import annotations
+
+__all__ = ["add_at", "add_json"]
+
+
+def add_at(parser, what: str = "a hand model", example: str = "theta_1_1=30deg, x_1=-1/2") -> None:
+    """``--at NAME=VALUE`` (repeatable, or comma-separated): the configuration studied."""
+    parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
+                        help=f"for {what}: a configuration coordinate, e.g. {example} (repeat or separate by "
+                             "commas); defaults to the file's configuration")
+
+
+def add_json(parser) -> None:
+    """``--json``: one JSON object on standard output instead of the summary."""
+    parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")

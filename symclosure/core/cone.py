@@ -1,0 +1,217 @@
+"""The cone C = {w : M w >= 0} in exact rational arithmetic, through cdd.gmp.
+
+These are the exact solvers that decide when a float proposal cannot be
+verified (see :mod:`symclosure.core.rational`): implicit equalities, a motion that is
+strict off those equalities, strictly positive weights on them, and the double
+description of a (reduced) cone. An H-representation row ``[b, a_1, ..., a_g]``
+of cddlib means ``b + a.x >= 0``; the cone ``M w >= 0`` is the rows ``[0, m_i]``.
+
+Only :mod:`cdd.gmp` (GMP rationals) is used: no float enters.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+from dataclasses import dataclass
+from fractions import Fraction
+
+import cdd.gmp as cdd
+
+from symclosure.exact.linalg import primitive
+
+__all__ = [
+    "cone_generators",
+    "implicit_equalities",
+    "positive_weights",
+    "split",
+    "strict_motion",
+]
+
+Vector = tuple[Fraction, ...]
+
+
+@dataclass(frozen=True)
+class LPSolution:
+    """What the callers use of an optimal exact LP: values are Fractions."""
+
+    obj_value: Fraction
+    primal_solution: tuple[Fraction, ...]
+    dual_solution: tuple[tuple[int, Fraction], ...]
+
+
+def _solve_here(array, lin_set, objective, maximize, solver) -> LPSolution:
+    mat = cdd.matrix_from_array(
+        array,
+        lin_set=set(lin_set),
+        rep_type=cdd.RepType.INEQUALITY,
+        obj_type=cdd.LPObjType.MAX if maximize else cdd.LPObjType.MIN,
+        obj_func=objective,
+    )
+    lp = cdd.linprog_from_matrix(mat)
+    cdd.linprog_solve(lp, solver=solver)
+    if lp.status != cdd.LPStatusType.OPTIMAL:
+        raise ArithmeticError(f"exact LP did not reach an optimum: {lp.status!r}")  # a bug, never a verdict
+    return LPSolution(lp.obj_value, tuple(lp.primal_solution), tuple(lp.dual_solution))
+
+
+def _solve_in_child(*args) -> LPSolution | None:
+    """Run :func:`_solve_here` in a forked child; None if the child crashes.
+
+    cddlib 0.94m's dual simplex can crash the process (a segmentation fault,
+    seen on a 3 x 3 integer system with 16-digit entries); a crash must never
+    take the caller down with it.
+    """
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: solve, send the answer, leave without cleanup
+        os.close(read)
+        try:
+            payload = pickle.dumps(("ok", _solve_here(*args)))
+        except BaseException as exc:  # noqa: BLE001 - reported to the parent
+            payload = pickle.dumps(("error", f"{type(exc).__name__}: {exc}"))
+        with os.fdopen(write, "wb") as out:
+            out.write(payload)
+        os._exit(0)
+    os.close(write)
+    with os.fdopen(read, "rb") as inp:
+        data = inp.read()
+    _, status = os.waitpid(pid, 0)
+    if not os.WIFEXITED(status) or not data:
+        return None
+    kind, value = pickle.loads(data)
+    if kind == "error":
+        raise ArithmeticError(f"exact LP failed: {value}")
+    return value
+
+
+def _solve(array, lin_set=(), objective=None, maximize=True) -> LPSolution:
+    """Solve an exact LP with cddlib's dual simplex, isolated in a child process;
+    if that crashes, with the criss-cross method (slower, but it did not crash)."""
+    args = (array, lin_set, objective, maximize)
+    if hasattr(os, "fork"):
+        solution = _solve_in_child(*args, cdd.LPSolverType.DUAL_SIMPLEX)
+        if solution is not None:
+            return solution
+    return _solve_here(*args, cdd.LPSolverType.CRISS_CROSS)
+
+
+def split(rows, g: int) -> tuple[frozenset[int], Vector | None, Vector | None]:
+    """The implicit equalities E, with weights and a motion that prove them: one exact LP.
+
+    ``max sum t`` subject to ``m_i w >= t_i`` and ``0 <= t_i <= 1`` (w free).
+    Because C is a cone, every optimum has ``t_i = 1`` off E and ``t_i = 0``
+    on E, so the optimal ``w`` is strict off E; and every optimal dual has
+    ``y_i >= 1`` on E and 0 elsewhere: ``y^T M = 0`` with support E.
+
+    Returns ``(E, weights, motion)``: weights None when E is empty, motion
+    None when E is every row; both primitive integer vectors.
+
+    >>> E, lam, w = split([[1, -1, 0], [-1, 0, 1], [0, 1, -1], [1, 0, 0]], 3)
+    >>> sorted(E), lam, w
+    ([0, 1, 2], (Fraction(1, 1), Fraction(1, 1), Fraction(1, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(1, 1), Fraction(1, 1)))
+    """
+    n = len(rows)
+    array = []
+    for i, r in enumerate(rows):  # m_i w - t_i >= 0
+        array.append([0, *r, *(-int(k == i) for k in range(n))])
+    for i in range(n):  # 1 - t_i >= 0 and t_i >= 0
+        array.append([1, *([0] * g), *(-int(k == i) for k in range(n))])
+        array.append([0, *([0] * g), *(int(k == i) for k in range(n))])
+    lp = _solve(array, objective=[0] * (g + 1) + [1] * n)
+    x = lp.primal_solution
+    E = frozenset(i for i in range(n) if x[g + i] == 0)
+    if any(x[g + i] != 1 for i in range(n) if i not in E):  # pragma: no cover - contradicts the LP theory
+        raise ArithmeticError("exact LP optimum is not 0/1 in t")
+    motion = primitive(x[:g]) if len(E) < n else None
+    weights = None
+    if E:
+        y = dict((i, v) for i, v in lp.dual_solution if i < n)
+        weights = primitive([y.get(i, Fraction(0)) for i in range(n)])
+        if {i for i, v in enumerate(weights) if v > 0} != E:  # a degenerate dual: ask directly
+            weights = positive_weights(rows, g, E)
+    return E, weights, motion
+
+
+def implicit_equalities(rows, g: int) -> frozenset[int]:
+    """Rows that vanish on all of ``{w : M w >= 0}``.
+
+    >>> sorted(implicit_equalities([[1, -1, 0], [-1, 0, 1], [0, 1, -1]], 3))
+    [0, 1, 2]
+    >>> sorted(implicit_equalities([[1, 0], [0, 1]], 2))
+    []
+    """
+    mat = cdd.matrix_from_array([[0, *r] for r in rows], rep_type=cdd.RepType.INEQUALITY)
+    return frozenset(cdd.implicit_linearity_rows(mat))
+
+
+def strict_motion(rows, g: int, equalities=frozenset()) -> Vector:
+    """A motion with ``m_i w = 0`` on ``equalities`` and ``m_i w > 0`` elsewhere.
+
+    Solves ``max t`` subject to those equalities, ``m_i w >= t`` on the other
+    rows, ``t <= 1`` and ``|w_j| <= 1``. ``equalities`` must be the implicit
+    equalities; then the optimum is positive. Returns a primitive integer vector.
+
+    >>> strict_motion([[1, -1], [0, 1]], 2)
+    (Fraction(2, 1), Fraction(1, 1))
+    """
+    array, lin = [], []
+    for i, r in enumerate(rows):
+        if i in equalities:
+            lin.append(len(array))
+            array.append([0, *r, 0])
+        else:
+            array.append([0, *r, -1])  # m_i w - t >= 0
+    array.append([1] + [0] * g + [-1])  # t <= 1
+    for j in range(g):
+        e = [0] * g
+        e[j] = 1
+        array.append([1, *[-x for x in e], 0])  # 1 - w_j >= 0
+        array.append([1, *e, 0])  # 1 + w_j >= 0
+    lp = _solve(array, lin, objective=[0] * (g + 1) + [1])
+    if not lp.obj_value > 0:
+        raise ArithmeticError("no strict motion: the given equalities are not the implicit ones")
+    return primitive(lp.primal_solution[:g])
+
+
+def positive_weights(rows, g: int, support) -> Vector:
+    """Weights ``lambda_i >= 1`` on ``support`` (0 elsewhere) with ``lambda^T M = 0``.
+
+    Such weights exist exactly when every row of ``support`` is an implicit
+    equality; returned as a primitive integer vector over all rows.
+
+    >>> positive_weights([[1], [-1], [3]], 1, [0, 1])
+    (Fraction(1, 1), Fraction(1, 1), Fraction(0, 1))
+    """
+    support = sorted(support)
+    k = len(support)
+    array, lin = [], []
+    for j in range(g):  # sum_i lambda_i m_ij = 0
+        lin.append(len(array))
+        array.append([0, *[rows[i][j] for i in support]])
+    for a in range(k):  # lambda_a - 1 >= 0
+        e = [0] * k
+        e[a] = 1
+        array.append([-1, *e])
+    lp = _solve(array, lin, objective=[0] + [1] * k, maximize=False)
+    lam = dict(zip(support, lp.primal_solution))
+    return primitive([lam.get(i, Fraction(0)) for i in range(len(rows))])
+
+
+def cone_generators(rows, g: int) -> tuple[list[Vector], list[Vector]]:
+    """Double description of ``{c : R c >= 0}``: (lineality basis, extreme rays).
+
+    Meant for the reduced free cone of an undetermined grasp only; on a
+    full-dimensional cone with many rows, the number of rays explodes.
+
+    >>> cone_generators([[1, 0], [0, 1]], 2)
+    ([], [(Fraction(1, 1), Fraction(0, 1)), (Fraction(0, 1), Fraction(1, 1))])
+    """
+    mat = cdd.matrix_from_array([[0, *r] for r in rows], rep_type=cdd.RepType.INEQUALITY)
+    gen = cdd.copy_generators(cdd.polyhedron_from_matrix(mat))
+    lineality, rays = [], []
+    for i, row in enumerate(gen.array):
+        if row[0] != 0:  # the vertex at the origin
+            continue
+        (lineality if i in gen.lin_set else rays).append(primitive(row[1:]))
+    return lineality, sorted(rays, reverse=True)

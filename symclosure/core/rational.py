@@ -1,0 +1,211 @@
+"""The rational path of first-order form-closure of ``M w >= 0`` (eq. 36-38).
+
+The whole analysis rests on one split of the rows of M. Let E be the set of
+rows that vanish on all of :math:`C = \\{\\dot w : M\\dot w \\ge 0\\}` (the
+implicit equalities). Two exact objects prove what E is:
+
+* weights :math:`\\lambda \\ge 0` with :math:`\\lambda^T M = 0` whose support is E
+  (each such row is then zero on C), and
+* a motion :math:`\\dot w` with :math:`M_E \\dot w = 0` and :math:`M_i \\dot w > 0`
+  for every other row.
+
+Then E = {} means not-form-closed (eq. 36); E = every row with rank M = g
+means C = {0}, form-closed (eq. 37); anything else is undetermined (eq. 38),
+and :math:`C = \\{\\dot w : M_E \\dot w = 0,\\ M_{\\bar E} \\dot w \\ge 0\\}`,
+whose generators come from a double description of that reduced cone only.
+
+A float LP (HiGHS) proposes E, the motion and the weights; exact code rebuilds
+them on exact subspaces and checks them. If that fails, cdd.gmp's exact LPs
+find them. Either way, :mod:`symclosure.verify.rational` re-verifies the result before
+it is returned.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from math import lcm
+
+import numpy as np
+import scipy.linalg
+
+from symclosure.core import cone
+from symclosure.exact import linalg
+from symclosure.core.certificate import FreeCone, Verdict
+from symclosure.core.propose import propose_split
+
+__all__ = ["EXACT_LP", "PROPOSED", "exact_split", "rational_pieces"]
+
+Vector = tuple[Fraction, ...]
+PROPOSED = "float proposal (HiGHS), exact check"
+EXACT_LP = "exact LP (cdd.gmp)"
+
+
+def _round(values: np.ndarray, bits: int = 40) -> list[Fraction] | None:
+    """Short rationals near positive-scaled float values (a proposal; checked later)."""
+    scale = np.max(np.abs(values)) if len(values) else 1.0
+    if not np.all(np.isfinite(values)) or scale == 0:
+        return None
+    return [Fraction(float(x)).limit_denominator(1 << bits) for x in values / scale]
+
+
+def _line(v: Vector) -> Vector:
+    """A lineality direction, signed so that its first nonzero entry is positive."""
+    first = next(x for x in v if x != 0)
+    return v if first > 0 else tuple(-x for x in v)
+
+
+def _dot(row, v) -> Fraction:
+    return sum((a * b for a, b in zip(row, v)), Fraction(0))
+
+
+def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], list[int]]:
+    """Rows B of E and columns J with M_BJ square, nonsingular and |B| = rank M_E.
+
+    Float QR with column pivoting proposes a well-conditioned block of the exact
+    rank; FLINT confirms its rank, else the exact pivots of the echelon form are used.
+    """
+    if not E:
+        return [], []
+    rows = [M[i] for i in E]
+    r = linalg.rank(rows, g)
+    if r:
+        _, _, piv_rows = scipy.linalg.qr(A[E].T, pivoting=True, mode="economic")
+        B = sorted(E[k] for k in piv_rows[:r])
+        _, _, piv_cols = scipy.linalg.qr(A[B], pivoting=True, mode="economic")
+        J = sorted(int(j) for j in piv_cols[:r])
+        if linalg.rank([[M[i][j] for j in J] for i in B], r) == r:
+            return B, J
+    B, J = linalg.pivot_basis(rows, g)
+    return [E[k] for k in B], J
+
+
+def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
+    """Weights on E: proposed (rounded, > 0) on E - B, solved exactly on B; None unless all > 0.
+
+    Short rationals are tried first, for readable certificates.
+    """
+    for bits in (4, 10, 20, 40):
+        if others:
+            vals = _round(proposed[others], bits)
+            if vals is None or any(x <= 0 for x in vals):
+                continue
+            # Weights proposed for the scaled rows M_i / m_i are y_i / m_i for M (exactly).
+            lam = {i: x / m[i] for i, x in zip(others, vals)}
+        else:
+            lam = {}
+        if B:
+            rhs = [-sum((lam[i] * M[i][j] for i in others), Fraction(0)) for j in J]
+            if not others:  # lambda_B^T M_B = 0 with M_BJ nonsingular forces lambda_B = 0
+                return None
+            lam.update(zip(B, linalg.solve([list(col) for col in zip(*block)], rhs)))
+        if lam and all(x > 0 for x in lam.values()):
+            return lam
+    return None
+
+
+def _complete_motion(M, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
+    """A motion: proposed (rounded) off J, solved exactly on J so that M_E w = 0;
+    None unless M_i w > 0 on every row off E. Short rationals are tried first."""
+    free = [j for j in range(g) if j not in J]
+    for bits in (4, 10, 20, 40):
+        vals = _round(proposed[free], bits) if free else []
+        if vals is None:
+            return None
+        w = dict(zip(free, vals))
+        if J:
+            rhs = [-sum((M[i][j] * w[j] for j in free), Fraction(0)) for i in B]
+            w.update(zip(J, linalg.solve(block, rhs)))
+        w = [int(x) for x in linalg.primitive([w[j] for j in range(g)])]
+        if all(sum(a * b for a, b in zip(M[i], w)) > 0 for i in rest):
+            return tuple(Fraction(x) for x in w)
+    return None
+
+
+def _exact_from_proposal(M, g: int):
+    """Rebuild and check (E, weights, motion) from the float proposal, or None.
+
+    With B, J a nonsingular pivot block of M_E (rows B span the rows of M_E):
+    weights: choose lambda_i > 0 on E - B from the proposal and solve
+    M_BJ^T lambda_B = -sum over E - B of lambda_i m_iJ; motion: choose w off J and
+    solve M_BJ w_J = -M_B,notJ w_notJ, so that M_E w = 0. Both are then
+    checked: lambda_B > 0, and M_i w > 0 on every row off E.
+    """
+    # M has integer rows. Positive row and column scalings change nothing: the
+    # floats for HiGHS are rows over their largest entry (exactly rounded, huge
+    # entries included), columns equilibrated too.
+    m = np.array([max(abs(x) for x in row) or 1 for row in M], dtype=object)
+    A = np.array([[x / mi for x in row] for row, mi in zip(M, m)], dtype=float)
+    c = np.max(np.abs(A), axis=0)
+    c[c == 0] = 1
+    A /= c[None, :]
+    p = propose_split(A)
+    if p is None:
+        return None
+    n = len(M)
+    E = sorted(p.equalities)
+    rest = [i for i in range(n) if i not in p.equalities]
+    B, J = _pivot_block(M, A, E, g)
+    block = [[M[i][j] for j in J] for i in B]
+
+    weights = None
+    if E:
+        others = [i for i in E if i not in B]
+        lam = _complete_weights(M, B, J, block, others, p.weights, m)
+        if lam is None:
+            return None
+        weights = linalg.primitive([lam.get(i, Fraction(0)) for i in range(n)])
+
+    motion = None
+    if rest:
+        motion = _complete_motion(M, B, J, block, rest, p.motion / c, g)
+        if motion is None:
+            return None
+    return frozenset(E), weights, motion
+
+
+def exact_split(M, g: int):
+    """(E, weights, motion) from cdd.gmp's exact LP alone (M rational)."""
+    return cone.split(M, g)
+
+
+def rational_pieces(matrix, g: int, method: str = "auto"):
+    """The rational path: (verdict, E, weights, motion, basis_rows, free_cone, method used)."""
+    # Work on integer rows M'_i = d_i M_i (d_i > 0 the lcm of row i's denominators):
+    # the same cone, the same equalities; weights convert back as lambda_i = d_i lambda'_i.
+    d = [lcm(*(x.denominator for x in row)) for row in matrix]
+    matrix = [[x.numerator * (di // x.denominator) for x in row] for row, di in zip(matrix, d)]
+    split = _exact_from_proposal(matrix, g) if method == "auto" else None
+    used = PROPOSED
+    if split is None:
+        split, used = exact_split(matrix, g), EXACT_LP
+    E, weights, motion = split
+    if weights is not None:
+        weights = linalg.primitive([w * di for w, di in zip(weights, d)])
+    n = len(matrix)
+    free_cone = None
+    basis_rows = None
+    if not E:
+        verdict = Verdict.NOT_FORM_CLOSED
+    else:
+        lineality = [_line(v) for v in linalg.kernel(matrix, g)]
+        if len(E) == n and not lineality:
+            verdict = Verdict.FORM_CLOSED
+            basis_rows = tuple(linalg.independent_rows(matrix, g))
+        else:
+            verdict = Verdict.UNDETERMINED
+            if motion is None:  # every row an equality: any kernel vector moves freely
+                motion = lineality[0]
+            free_cone = _free_cone(matrix, g, E, lineality)
+    return verdict, E, weights, motion, basis_rows, free_cone, used
+
+
+def _free_cone(M, g: int, E, lineality: list[Vector]) -> FreeCone:
+    """C = {w : M_E w = 0, M_rest w >= 0} through the reduced cone on ker M_E."""
+    rest = [i for i in range(len(M)) if i not in E]
+    Z = linalg.kernel([M[i] for i in sorted(E)], g)
+    if not rest:
+        return FreeCone(lineality=tuple(lineality), rays=())
+    reduced = [[_dot(M[i], z) for z in Z] for i in rest]
+    _lin, rays = cone.cone_generators(reduced, len(Z))
+    back = [linalg.primitive([sum((c * z[j] for c, z in zip(ray, Z)), Fraction(0)) for j in range(g)]) for ray in rays]
+    return FreeCone(lineality=tuple(lineality), rays=tuple(back))

@@ -1,0 +1,95 @@
+"""Reading input files and writing outputs safely: the one place symclosure touches the file system.
+
+Every input file is hostile until read: :func:`read_text` refuses what is not
+a regular file (a FIFO, a device such as ``/dev/zero`` or a symlink to one,
+a directory), files over :data:`symclosure.limits.MAX_INPUT_BYTES`, and text
+that is not UTF-8, each with one line naming the file and what was expected.
+:func:`write_outputs` writes several outputs all or none.
+
+>>> read_text("/dev/zero", "a matrix file")
+Traceback (most recent call last):
+  ...
+symclosure.errors.InputError: /dev/zero: not a regular file (a character device); expected a matrix file
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import stat
+import tempfile
+from pathlib import Path
+
+from symclosure import limits
+from symclosure.errors import InputError, LimitError
+
+__all__ = ["read_text", "write_outputs"]
+
+_KINDS = {stat.S_IFIFO: "a FIFO", stat.S_IFCHR: "a character device", stat.S_IFBLK: "a block device",
+          stat.S_IFSOCK: "a socket", stat.S_IFDIR: "a directory"}
+
+
+def read_text(path, what: str, max_bytes: int | None = None) -> str:
+    """The UTF-8 text of the regular file ``path``; ``what`` names what was expected in errors."""
+    where = str(path)
+    limit = limits.MAX_INPUT_BYTES if max_bytes is None else max_bytes
+    try:
+        # O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it.
+        fd = os.open(where, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except FileNotFoundError:
+        raise InputError(f"{where}: no such file; expected {what}") from None
+    except IsADirectoryError:
+        raise InputError(f"{where}: is a directory; expected {what}") from None
+    except OSError as exc:
+        raise InputError(f"{where}: cannot read ({exc.strerror or exc}); expected {what}") from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        kind = _KINDS.get(stat.S_IFMT(mode), "not a regular file")
+        if stat.S_ISDIR(mode):
+            raise InputError(f"{where}: is a directory; expected {what}")
+        raise InputError(f"{where}: not a regular file ({kind}); expected {what}")
+    with os.fdopen(fd, "rb") as fh:
+        data = fh.read(limit + 1)
+    if len(data) > limit:
+        raise LimitError(f"{where}: larger than the input limit of {limit:,} bytes "
+                         f"(symclosure.limits.MAX_INPUT_BYTES); expected {what}")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{where}: not a UTF-8 text file (byte {exc.start}); expected {what}") from None
+
+
+def write_outputs(outputs: dict) -> list[Path]:
+    """Write ``{path: bytes or str}`` all or none: each goes to a temporary file beside it, then all are renamed.
+
+    If any write fails, no output is left behind (earlier ones are removed) and
+    an :class:`InputError` names the file.
+    """
+    done: list[tuple[Path, str]] = []
+    try:
+        for path, content in outputs.items():
+            path = Path(path)
+            data = content.encode("utf-8") if isinstance(content, str) else content
+            try:
+                fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.",
+                                           suffix=".part")
+            except OSError as exc:
+                raise InputError(f"{path}: cannot write ({exc.strerror or exc})") from None
+            done.append((path, tmp))
+            try:
+                with os.fdopen(fd, "wb") as fh:
+                    fh.write(data)
+                umask = os.umask(0)
+                os.umask(umask)
+                os.chmod(tmp, 0o666 & ~umask)
+            except OSError as exc:
+                raise InputError(f"{path}: cannot write ({exc.strerror or exc})") from None
+        for path, tmp in done:
+            os.replace(tmp, path)
+        return [p for p, _ in done]
+    except BaseException:
+        for _path, tmp in done:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
+        raise

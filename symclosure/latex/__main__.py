@@ -1,0 +1,7 @@
+"""``python -m symclosure.latex --regenerate``: rewrite the checked-in derivations (``--check``: compare only)."""
+
+import sys
+
+from symclosure.latex.derivation import main
+
+sys.exit(main())

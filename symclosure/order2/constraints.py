@@ -1,0 +1,329 @@
+"""A grasp as its unilateral constraint *functions* (for higher-order analysis, §V).
+
+First order needs only the matrix M of eq. 34. Beyond first order the
+constraints themselves are needed: each unilateral constraint is a function
+:math:`\\varphi_i(w) \\ge 0` of the grasp configuration :math:`w` (object pose
+and hand joints), active at the studied configuration :math:`w_0`
+(:math:`\\varphi_i(w_0) = 0`), whose gradient there is row i of M:
+
+.. math:: M = \\left[\\partial \\varphi_i / \\partial w_j\\right]_{w = w_0},
+
+and whose Hessians :math:`\\nabla^2 \\varphi_i(w_0)` carry the second-order
+information (contact curvatures, the geometry of a cable differential).
+
+A :class:`ConstraintSystem` holds these functions as exact sympy expressions
+in named configuration variables, with :math:`w_0`. It is built in Python
+(:mod:`symclosure.order2.curvature` builds contact gap functions from curvatures)
+or read from a TOML file (:func:`symclosure.order2.systemfile.load_system`; format in
+``docs/higher_order.rst``).
+
+>>> s = system_from_text(["u_x", "x_1", "x_2"], ["u_x - 1 - x_1", "x_2 - u_x - 1"], ["0", "-1", "1"])
+>>> s.matrix()
+((1, -1, 0), (-1, 0, 1))
+"""
+
+from __future__ import annotations
+
+import decimal
+from dataclasses import dataclass, field
+from functools import cached_property
+from fractions import Fraction
+
+import sympy
+
+from symclosure.errors import FloatInputError, InputError, ShapeError
+from symclosure.exact.parse import parse_expression, parse_real
+
+__all__ = [
+    "ConstraintSystem",
+    "as_expr",
+    "check_active",
+    "check_table",
+    "exact_value",
+    "positive_step",
+    "system_from_text",
+    "tidy",
+]
+
+
+def exact_value(value, where: str = "") -> sympy.Expr:
+    """An exact real number as a sympy expression (Rational or algebraic, never a Float).
+
+    >>> exact_value("0.1"), exact_value("sqrt(3)/2"), exact_value(Fraction(-7, 2))
+    (1/10, sqrt(3)/2, -7/2)
+    >>> exact_value(0.5, "at.x")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.FloatInputError: at.x: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
+    """
+    x = parse_real(value, where)
+    return sympy.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
+
+
+def _symbol(name: str) -> sympy.Symbol:
+    return sympy.Symbol(name, real=True)
+
+
+@dataclass(frozen=True)
+class ConstraintSystem:
+    """Unilateral constraints :math:`\\varphi_i(w) \\ge 0` active at :math:`w_0`.
+
+    Attributes
+    ----------
+    variables : tuple of sympy.Symbol
+        The configuration variables :math:`w` (their names are the columns of M).
+    constraints : tuple of sympy.Expr
+        The constraint functions as given, :math:`f_i(w)`.
+    at : tuple of sympy.Expr
+        :math:`w_0`, exact (rational or algebraic).
+    names : tuple of str
+        One name per constraint (the rows of M).
+    name, source : str
+        Title and bibliographic source.
+    notes : tuple of str
+        Modelling choices worth reporting.
+    step : sympy.Rational or None
+        Default step of the §V heuristic (see :mod:`symclosure.order2.neighbours`).
+    relative : tuple of bool
+        Per constraint: when True, :math:`\\varphi_i(w) = f_i(w) - f_i(w_0)`, a
+        mechanism that locks at whatever value it has at :math:`w_0` (a ratchet
+        on a cable length); else :math:`\\varphi_i = f_i`. See :attr:`functions`.
+    """
+
+    variables: tuple
+    constraints: tuple
+    at: tuple
+    names: tuple = ()
+    name: str = ""
+    source: str = ""
+    notes: tuple = field(default=())
+    step: sympy.Rational | None = None
+    relative: tuple = ()
+
+    def __post_init__(self):
+        g, n = len(self.variables), len(self.constraints)
+        if g == 0:
+            raise ShapeError("a constraint system needs at least one configuration variable")
+        if n == 0:
+            raise ShapeError("a constraint system needs at least one constraint")
+        if len(self.at) != g:
+            raise ShapeError(f"w0 has {len(self.at)} entries for {g} variables")
+        if not self.names:
+            object.__setattr__(self, "names", tuple(f"phi_{i + 1}" for i in range(n)))
+        if not self.relative:
+            object.__setattr__(self, "relative", (False,) * n)
+        if len(self.relative) != n:
+            raise ShapeError(f"{len(self.relative)} relative flags for {n} constraints")
+        if len(self.names) != n:
+            raise ShapeError(f"{len(self.names)} constraint names for {n} constraints")
+        if len(set(self.names)) != n:
+            raise InputError("constraint names must be unique")
+        names = [str(v) for v in self.variables]
+        if len(set(names)) != g:
+            raise InputError("variable names must be unique")
+        allowed = set(self.variables)
+        for name, phi in zip(self.names, self.constraints):
+            if phi.has(sympy.Float):
+                raise FloatInputError(f"constraint {name}: {phi} holds a float; write it exactly")
+            extra = phi.free_symbols - allowed
+            if extra:
+                raise InputError(
+                    f"constraint {name}: unknown name(s) {', '.join(sorted(map(str, extra)))}; "
+                    f"expected only the variables {', '.join(names)}"
+                )
+        for v, x in zip(self.variables, self.at):
+            if x.free_symbols or x.has(sympy.Float):
+                raise InputError(f"w0: {v} = {x} is not an exact number")
+
+    # -- names and sizes -------------------------------------------------------
+    @property
+    def columns(self) -> tuple[str, ...]:
+        """Names of the configuration variables (the columns of M)."""
+        return tuple(str(v) for v in self.variables)
+
+    @property
+    def g(self) -> int:
+        """Dimension of the grasp configuration space (eq. 53)."""
+        return len(self.variables)
+
+    @cached_property
+    def functions(self) -> tuple:
+        """:math:`\\varphi_i(w)`: the configuration is permitted where every one is >= 0."""
+        p = self.point()
+        return tuple(_tidy_function(f - f.xreplace(p)) if rel else f
+                     for f, rel in zip(self.constraints, self.relative))
+
+    def point(self, at=None) -> dict:
+        """The substitution ``{variable: value}`` of a configuration (default :math:`w_0`)."""
+        at = self.at if at is None else tuple(at)
+        return dict(zip(self.variables, at))
+
+    def moved(self, at) -> ConstraintSystem:
+        """The same constraints at another configuration (values exact)."""
+        at = tuple(exact_value(x, f"w[{j}]") for j, x in enumerate(at))
+        return ConstraintSystem(self.variables, self.constraints, at, self.names, self.name, self.source,
+                                self.notes, self.step, self.relative)
+
+    # -- derivatives -------------------------------------------------------------
+    def values(self, at=None) -> tuple:
+        """:math:`\\varphi_i` at a configuration (default :math:`w_0`, where they vanish)."""
+        p = self.point(at)
+        return tuple(tidy(phi.xreplace(p)) for phi in self.functions)
+
+    def matrix(self, at=None) -> tuple[tuple, ...]:
+        """M: the gradients :math:`\\nabla \\varphi_i` at a configuration, exactly (eq. 33-34)."""
+        p = self.point(at)
+        return tuple(
+            tuple(tidy(sympy.diff(phi, v).xreplace(p)) for v in self.variables) for phi in self.functions
+        )
+
+    def hessian(self, i: int, at=None) -> sympy.ImmutableMatrix:
+        """:math:`\\nabla^2 \\varphi_i` at a configuration, exactly."""
+        p = self.point(at)
+        phi = self.functions[i]
+        grad = [sympy.diff(phi, v) for v in self.variables]
+        return sympy.ImmutableMatrix(
+            self.g, self.g, lambda a, b: tidy(sympy.diff(grad[a], self.variables[b]).xreplace(p))
+        )
+
+    def texts(self) -> tuple[str, ...]:
+        """The constraint functions as text that :func:`system_from_text` reads back."""
+        return tuple(sympy.sstr(phi) for phi in self.functions)
+
+    def to_json(self) -> dict:
+        """The system itself, as text (so that a report can be re-checked from it alone)."""
+        return {
+            "name": self.name,
+            "variables": list(self.columns),
+            "constraints": [{"name": n, "phi": t} for n, t in zip(self.names, self.texts())],
+            "at": [sympy.sstr(x) for x in self.at],
+        }
+
+
+def _tidy_function(e) -> sympy.Expr:
+    """f - f(w0) with the constant tidied (an exact number)."""
+    const = e.as_independent(*e.free_symbols)[0] if e.free_symbols else e
+    return e - const + tidy(const)
+
+
+def as_expr(x) -> sympy.Expr:
+    """An exact number as a sympy expression: a Fraction becomes a Rational, the rest is sympified.
+
+    Internal (used by :mod:`symclosure.order2.second_order` and :mod:`symclosure.order2.neighbours`) on values
+    that are already exact (Fractions from :func:`symclosure.certify`, sympy numbers).
+    """
+    if isinstance(x, Fraction):
+        return sympy.Rational(x.numerator, x.denominator)
+    return sympy.sympify(x)
+
+
+def tidy(e) -> sympy.Expr:
+    """A tidier exact form of an exact number (never changes its value)."""
+    e = sympy.sympify(e)
+    if e.is_Rational:
+        return e
+    e = sympy.expand(e)
+    if not e.has(sympy.Function):
+        e = sympy.radsimp(e)
+    return e
+
+
+def system_from_text(variables, constraints, at, names=(), *, name: str = "", source: str = "",
+                     definitions=None, where: str = "", step=None, relative=()) -> ConstraintSystem:
+    """Build a :class:`ConstraintSystem` from text (what a TOML file holds).
+
+    Parameters
+    ----------
+    variables : sequence of str
+        Names of the configuration variables.
+    constraints : sequence of str
+        :math:`\\varphi_i(w)` as exact expressions (``"u_x - 1 - x_1"``,
+        ``"sqrt(x**2 + 1) - 1"``). Decimals are exact (``"0.1"`` is 1/10).
+    at : sequence
+        :math:`w_0`, exact numbers or strings.
+    definitions : sequence of (str, str), optional
+        Named helper expressions, in order; each may use the variables and the
+        earlier definitions. They are substituted into the constraints.
+    relative : sequence of bool, optional
+        Per constraint, whether :math:`\\varphi_i = f_i - f_i(w_0)` (see :class:`ConstraintSystem`).
+
+    >>> s = system_from_text(["x"], ["l - 1"], ["0"], definitions=[("l", "sqrt(1 + x**2)")])
+    >>> s.constraints[0], s.hessian(0)
+    (sqrt(x**2 + 1) - 1, Matrix([[1]]))
+    """
+    pre = f"{where}: " if where else ""
+    variables = list(variables)
+    for k, v in enumerate(variables):
+        if not isinstance(v, str) or not v.isidentifier():
+            raise InputError(f"{pre}variables[{k}] = {v!r}: expected a name (letters, digits, _)")
+    syms = {v: _symbol(v) for v in variables}
+    defs: dict[sympy.Symbol, sympy.Expr] = {}
+    names_in_scope = dict(syms)
+    for dname, text in definitions or ():
+        if not isinstance(dname, str) or not dname.isidentifier() or dname in names_in_scope:
+            raise InputError(f"{pre}definitions.{dname}: expected a new name (not a variable or an earlier definition)")
+        e = _expression(text, f"{pre}definitions.{dname}", names_in_scope)
+        s = sympy.Symbol(dname, real=True)
+        defs[s] = e.xreplace(defs)
+        names_in_scope[dname] = s
+    exprs = []
+    for i, text in enumerate(constraints):
+        e = _expression(text, f"{pre}constraint[{i}].phi", names_in_scope)
+        for _ in range(len(defs) + 1):  # definitions may refer to earlier ones
+            e = e.xreplace(defs)
+        exprs.append(e)
+    if len(at) != len(variables):
+        raise ShapeError(f"{pre}at: {len(at)} values for {len(variables)} variables")
+    w0 = tuple(exact_value(x, f"{pre}at.{v}") for v, x in zip(variables, at))
+    system = ConstraintSystem(
+        variables=tuple(syms[v] for v in variables),
+        constraints=tuple(exprs),
+        at=w0,
+        names=tuple(names),
+        name=name,
+        source=source,
+        step=None if step is None else positive_step(step, f"{pre}heuristic.step"),
+        relative=tuple(bool(x) for x in relative),
+    )
+    check_active(system, pre)
+    return system
+
+
+def positive_step(value, where: str) -> sympy.Rational:
+    x = exact_value(value, where)
+    if not x.is_Rational or x <= 0:
+        raise InputError(f"{where}: {value!r}; expected a positive exact rational such as '1/100'")
+    return x
+
+
+def _expression(text, where: str, names: dict) -> sympy.Expr:
+    if isinstance(text, bool) or not isinstance(text, (str, int, decimal.Decimal)):
+        raise InputError(f"{where}: expected an expression as a string (e.g. \"x_2 - u_x - 1\"), got {text!r}")
+    if isinstance(text, decimal.Decimal):
+        return exact_value(text, where)
+    return parse_expression(str(text), where, names)
+
+
+def check_active(system: ConstraintSystem, pre: str = "") -> None:
+    """Every constraint must be active at w0: phi_i(w0) = 0 (exactly)."""
+    from symclosure.exact.sign import sign  # local: exact_sign imports nothing from here
+
+    for name, value in zip(system.names, system.values()):
+        if sign(value, f"{pre}constraint {name} at w0") != 0:
+            raise InputError(
+                f"{pre}constraint {name}: phi(w0) = {value}, not 0; every constraint must be active "
+                "(in contact, mechanism at its limit) at the studied configuration w0"
+            )
+
+
+def check_table(value, where: str, allowed: set, required: set = frozenset()) -> dict:
+    """``value`` as a TOML table with only ``allowed`` keys and every ``required`` one."""
+    if not isinstance(value, dict):
+        raise InputError(f"{where}: expected a table, got {type(value).__name__}")
+    unknown = sorted(set(value) - allowed)
+    if unknown:
+        raise InputError(f"{where}: unknown key {unknown[0]!r}; expected one of {', '.join(sorted(allowed))}")
+    missing = sorted(required - set(value))
+    if missing:
+        raise InputError(f"{where}: missing key {missing[0]!r}")
+    return value
