@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from symclosure.catalogue.audit import FORMATS
+from symclosure.catalogue.render import FORMATS
 
 HELP = "audit a catalogue of hands against the count rule (eq. 54)"
 
@@ -18,6 +18,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from symclosure.catalogue.audit import audit_command
+    from symclosure.catalogue.render import audit_command
 
     return audit_command(args)

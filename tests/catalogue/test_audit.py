@@ -16,7 +16,7 @@ import pytest
 
 from symclosure.cli import audit as audit_cli
 
-from symclosure.catalogue.audit import (
+from symclosure.catalogue import (
     CATALOGUE_DIR,
     FORMATS,
     audit_catalogue,
@@ -376,7 +376,7 @@ def test_malformed_claim(claim, message):
 
 
 def test_malformed_files(tmp_path):
-    with pytest.raises(InputError, match=r"nothing\.toml: cannot read the catalogue"):
+    with pytest.raises(InputError, match=r"nothing\.toml: no such file; expected a TOML or JSON catalogue"):
         load_catalogue(tmp_path / "nothing.toml")
     bad = tmp_path / "cat.yaml"
     bad.write_text("x")
@@ -454,7 +454,7 @@ def test_command_bad_input(tmp_path):
     audit_cli.add_arguments(parser)
     with pytest.raises(InputError, match="--d: expected an object dimension >= 1"):
         audit_command(parser.parse_args([str(TABLE_I), "--d", "0"]))
-    with pytest.raises(InputError, match="cannot read the catalogue"):
+    with pytest.raises(InputError, match="missing.toml: no such file; expected a TOML or JSON catalogue"):
         audit_command(parser.parse_args([str(tmp_path / "missing.toml")]))
 
 
