@@ -14,6 +14,7 @@ symclosure's own classes:
 :class:`SignUndecidable`          a sign that could not be proved (``ArithmeticError``)
 :class:`NotAlgebraicError`        a number that is not algebraic (``ArithmeticError``)
 :class:`CertificateError`         a proof that fails its independent check (``AssertionError``)
+:class:`Terminated`               SIGTERM received (a ``KeyboardInterrupt``, not an ``Exception``)
 ================================  ==========================================
 
 No class is named like one of sympy's (sympy has ``NotAlgebraic``).
@@ -31,6 +32,7 @@ __all__ = [
     "ShapeError",
     "SignUndecidable",
     "SymclosureError",
+    "Terminated",
     "UnsupportedEntryError",
 ]
 
@@ -76,4 +78,14 @@ class CertificateError(SymclosureError, AssertionError):
 
     Raised by :func:`symclosure.certify` only if symclosure itself is wrong:
     a verdict whose proof does not check is never reported.
+    """
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM arrived: the command line turns the signal into this exception.
+
+    It is a :class:`KeyboardInterrupt` and deliberately not an :class:`Exception`
+    (so not a :class:`SymclosureError` either): every ``finally`` that cleans up
+    after Ctrl-C (child processes, partial output files) cleans up after SIGTERM
+    too, and no ``except Exception`` can swallow it.
     """

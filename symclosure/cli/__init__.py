@@ -17,7 +17,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import signal
 import sys
+import threading
 
 from symclosure import __version__
 from symclosure.errors import CertificateError, SymclosureError
@@ -28,9 +30,16 @@ __all__ = ["COMMANDS", "build_parser", "main"]
 COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, with usage errors on one line (exit status 2)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="symclosure",
         description="Exact, certified form-closure of grasps (Krut et al., IEEE T-RO 2010).",
     )
@@ -45,9 +54,24 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    """Run the command line; returns the exit status."""
-    args = build_parser().parse_args(argv)
+    """Run the command line; returns the exit status.
+
+    Ctrl-C ends any command with one line and status 130, SIGTERM with status
+    143 (128 + the signal's number); any child process is killed on the way out
+    and no partial output file is left.
+    """
+    from symclosure.errors import Terminated
+
+    def terminate(signum, frame):
+        raise Terminated()
+
+    handlers = {}
+    if threading.current_thread() is threading.main_thread():
+        # Installed explicitly: a shell that starts a background job leaves SIGINT ignored.
+        handlers = {signal.SIGINT: signal.signal(signal.SIGINT, signal.default_int_handler),
+                    signal.SIGTERM: signal.signal(signal.SIGTERM, terminate)}
     try:
+        args = build_parser().parse_args(argv)
         return args.run(args)
     except CertificateError as exc:
         print(f"symclosure: INTERNAL ERROR: {exc}", file=sys.stderr)
@@ -58,3 +82,9 @@ def main(argv=None) -> int:
     except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM as Terminated
+        print("symclosure: interrupted", file=sys.stderr)
+        return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+    finally:
+        for signum, previous in handlers.items():
+            signal.signal(signum, previous if previous is not None else signal.SIG_DFL)

@@ -11,8 +11,13 @@ Only :mod:`cdd.gmp` (GMP rationals) is used: no float enters.
 
 from __future__ import annotations
 
+import contextlib
+import faulthandler
 import os
 import pickle
+import signal
+import sys
+import tempfile
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -29,6 +34,8 @@ __all__ = [
 ]
 
 Vector = tuple[Fraction, ...]
+_CRASHED = 70  # a child's exit status when it could not even report an exception
+_ORPHANED = 71  # a child's exit status when its parent was already gone
 
 
 @dataclass(frozen=True)
@@ -55,45 +62,109 @@ def _solve_here(array, lin_set, objective, maximize, solver) -> LPSolution:
     return LPSolution(lp.obj_value, tuple(lp.primal_solution), tuple(lp.dual_solution))
 
 
-def _solve_in_child(*args) -> LPSolution | None:
-    """Run :func:`_solve_here` in a forked child; None if the child crashes.
+def _child_setup(parent: int, capture: int) -> None:
+    """In the forked child: die with the parent, stay quiet, leave signals to the parent."""
+    if sys.platform.startswith("linux"):
+        import ctypes  # only in the child: the certify path does not pay for it
+
+        try:  # prctl(PR_SET_PDEATHSIG, SIGKILL): the kernel kills us when the parent dies
+            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # pragma: no cover - no prctl: getppid below still guards
+            pass
+    if os.getppid() != parent:  # the parent died before prctl took effect
+        os._exit(_ORPHANED)
+    # Ctrl-C reaches the whole process group: the parent handles it (and kills us);
+    # SIGTERM and a closed pipe end the child at once, with no Python traceback.
+    with contextlib.suppress(ValueError):  # ValueError: not the main thread (then Python handles none)
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        signal.signal(signal.SIGPIPE, signal.SIG_DFL)
+    faulthandler.disable()
+    # cddlib's messages ("max number ... of pivots", "floating-point arithmetics error")
+    # and glibc's crash reports go to the capture file, never to the user's terminal.
+    os.environ["LIBC_FATAL_STDERR_"] = "1"
+    os.dup2(capture, 1)
+    os.dup2(capture, 2)
+
+
+def _run_isolated(fn, *args) -> tuple[str, object]:
+    """``fn(*args)`` in a forked child: ``("ok", value)``, ``("error", message)`` if it
+    raised, or ``("crashed", what happened)`` if the child died.
 
     cddlib 0.94m's dual simplex can crash the process (a segmentation fault,
-    seen on a 3 x 3 integer system with 16-digit entries); a crash must never
-    take the caller down with it.
+    seen on a 3 x 3 integer system with 16-digit entries), and a long exact LP
+    in C cannot be interrupted: in a child, a crash never takes the caller down,
+    and Ctrl-C (or SIGTERM, as :class:`~symclosure.errors.Terminated`) reaches
+    the caller at once. The child is killed on every way out of this function
+    and dies by itself if the caller does (``PR_SET_PDEATHSIG``); its output is
+    captured, never shown. Without ``fork`` (Windows), ``fn`` runs here.
     """
-    read, write = os.pipe()
-    pid = os.fork()
-    if pid == 0:  # the child: solve, send the answer, leave without cleanup
-        os.close(read)
+    if not hasattr(os, "fork"):  # pragma: no cover - Windows
         try:
-            payload = pickle.dumps(("ok", _solve_here(*args)))
-        except BaseException as exc:  # noqa: BLE001 - reported to the parent
-            payload = pickle.dumps(("error", f"{type(exc).__name__}: {exc}"))
-        with os.fdopen(write, "wb") as out:
-            out.write(payload)
-        os._exit(0)
-    os.close(write)
-    with os.fdopen(read, "rb") as inp:
-        data = inp.read()
-    _, status = os.waitpid(pid, 0)
-    if not os.WIFEXITED(status) or not data:
-        return None
-    kind, value = pickle.loads(data)
-    if kind == "error":
-        raise ArithmeticError(f"exact LP failed: {value}")
-    return value
+            return "ok", fn(*args)
+        except Exception as exc:  # noqa: BLE001 - reported like the child's
+            return "error", f"{type(exc).__name__}: {exc}"
+    parent = os.getpid()
+    with tempfile.TemporaryFile() as capture:
+        read, write = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: never returns into the caller's code
+            code = _CRASHED
+            try:
+                os.close(read)
+                _child_setup(parent, capture.fileno())
+                try:
+                    payload = pickle.dumps(("ok", fn(*args)))
+                except Exception as exc:  # noqa: BLE001 - reported to the parent
+                    payload = pickle.dumps(("error", f"{type(exc).__name__}: {exc}"))
+                view = memoryview(payload)
+                while view:
+                    view = view[os.write(write, view):]
+                code = 0
+            finally:
+                os._exit(code)
+        reaped = False
+        try:
+            os.close(write)
+            chunks = []
+            while chunk := os.read(read, 1 << 16):  # Ctrl-C interrupts this read at once
+                chunks.append(chunk)
+            _, status = os.waitpid(pid, 0)
+            reaped = True
+        finally:
+            os.close(read)
+            if not reaped:  # interrupted, terminated, or any other way out: no child outlives us
+                with contextlib.suppress(ProcessLookupError):
+                    os.kill(pid, signal.SIGKILL)
+                with contextlib.suppress(ChildProcessError):
+                    os.waitpid(pid, 0)
+        data = b"".join(chunks)
+        if not os.WIFEXITED(status) or os.WEXITSTATUS(status) != 0 or not data:
+            capture.seek(0)
+            said = capture.read(4000).decode("utf-8", "replace").strip()
+            return "crashed", f"the child process {_how(status)}" + (f"; it said: {said}" if said else "")
+    return pickle.loads(data)
+
+
+def _how(status: int) -> str:
+    if os.WIFSIGNALED(status):
+        return f"was killed by signal {os.WTERMSIG(status)}"
+    return f"exited with status {os.WEXITSTATUS(status)}"
 
 
 def _solve(array, lin_set=(), objective=None, maximize=True) -> LPSolution:
     """Solve an exact LP with cddlib's dual simplex, isolated in a child process;
-    if that crashes, with the criss-cross method (slower, but it did not crash)."""
+    if that crashes, with the criss-cross method (slower, but it did not crash), isolated too."""
     args = (array, lin_set, objective, maximize)
-    if hasattr(os, "fork"):
-        solution = _solve_in_child(*args, cdd.LPSolverType.DUAL_SIMPLEX)
-        if solution is not None:
-            return solution
-    return _solve_here(*args, cdd.LPSolverType.CRISS_CROSS)
+    said = []
+    for solver in (cdd.LPSolverType.DUAL_SIMPLEX, cdd.LPSolverType.CRISS_CROSS):
+        kind, value = _run_isolated(_solve_here, *args, solver)
+        if kind == "ok":
+            return value
+        if kind == "error":
+            raise ArithmeticError(f"exact LP failed: {value}")  # a bug, never a verdict
+        said.append(f"{solver.name.lower()}: {value}")
+    raise ArithmeticError("cddlib's exact LP crashed with both solvers (" + "; ".join(said) + ")")
 
 
 def split(rows, g: int) -> tuple[frozenset[int], Vector | None, Vector | None]:
