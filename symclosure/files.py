@@ -67,6 +67,7 @@ def write_outputs(outputs: dict) -> list[Path]:
     an :class:`InputError` names the file.
     """
     done: list[tuple[Path, str]] = []
+    renamed: list[Path] = []
     try:
         for path, content in outputs.items():
             path = Path(path)
@@ -86,9 +87,16 @@ def write_outputs(outputs: dict) -> list[Path]:
             except OSError as exc:
                 raise InputError(f"{path}: cannot write ({exc.strerror or exc})") from None
         for path, tmp in done:
-            os.replace(tmp, path)
+            try:
+                os.replace(tmp, path)
+            except OSError as exc:
+                raise InputError(f"{path}: cannot write ({exc.strerror or exc})") from None
+            renamed.append(path)
         return [p for p, _ in done]
     except BaseException:
+        for path in renamed:  # a rename failed part-way: take back the outputs already in place
+            with contextlib.suppress(OSError):
+                os.unlink(path)
         for _path, tmp in done:
             with contextlib.suppress(OSError):
                 os.unlink(tmp)

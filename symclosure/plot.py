@@ -21,6 +21,7 @@ backend and writes PNG or PDF files (never a window).
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import matplotlib
@@ -31,8 +32,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import sympy  # noqa: E402
 
-from symclosure import limits
+from symclosure import limits  # noqa: E402
 from symclosure.errors import InputError  # noqa: E402
+from symclosure.files import write_outputs  # noqa: E402
 
 __all__ = ["PLOT_STEP", "plot_command", "plot_matrices", "plot_system"]
 
@@ -206,14 +208,18 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "") -> list[Pa
     if handles and g == 3:
         fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8)
     fig.tight_layout(rect=(0, 0.06, 1, 0.95))
-    try:
+    try:  # render every format first, then write all the files or none
+        rendered = {}
         for out in paths:
-            try:
-                fig.savefig(out, dpi=110)
-            except OSError as exc:
-                raise InputError(f"plot: {out}: cannot write the picture ({exc.strerror or exc})") from None
+            buf = io.BytesIO()
+            fig.savefig(buf, dpi=110, format=out.suffix.lstrip(".").lower())
+            rendered[out] = buf.getvalue()
     finally:
         plt.close(fig)
+    try:
+        write_outputs(rendered)
+    except InputError as exc:
+        raise InputError(f"plot: {exc}") from None
     return paths
 
 

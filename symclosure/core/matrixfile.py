@@ -22,12 +22,15 @@ import csv
 import io
 import json
 import re
+import sys
 from dataclasses import dataclass
 from decimal import Decimal
 from pathlib import Path
 
-from symclosure.errors import InputError
+from symclosure import limits
+from symclosure.errors import InputError, LimitError
 from symclosure.exact.parse import ExactMatrix, exact_matrix, parse_real
+from symclosure.files import read_text
 
 __all__ = ["MatrixInput", "read_matrix"]
 
@@ -69,7 +72,12 @@ def _read_json(text: str, where: str) -> MatrixInput:
         data = json.loads(text, parse_float=Decimal, parse_constant=_refuse_constant)
     except InputError as exc:
         raise InputError(f"{where}: {exc}") from None
-    except json.JSONDecodeError as exc:
+    except RecursionError:
+        raise InputError(f"{where}: JSON nested too deeply; expected an object with 'M', a list of rows") from None
+    except ValueError as exc:  # json.JSONDecodeError, or an integer over Python's digit limit
+        if not isinstance(exc, json.JSONDecodeError):
+            raise LimitError(f"{where}: a JSON integer has more than {sys.get_int_max_str_digits():,} digits, "
+                             "Python's integer conversion limit; write it as an exact string") from None
         raise InputError(f"{where}: not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})") from None
     if not isinstance(data, dict):
         raise InputError(f"{where}: expected a JSON object with key 'M', got {type(data).__name__}")
@@ -86,8 +94,10 @@ def _read_json(text: str, where: str) -> MatrixInput:
             for j, x in enumerate(row):
                 if not isinstance(x, (int, str, Decimal)) or isinstance(x, bool):
                     raise InputError(
-                        f"{where}: row {i}, column {j}: got {json.dumps(x)}; expected a number or an exact string"
+                        f"{where}: row {i}, column {j}: got {_shown(json.dumps(x, default=str))}; "
+                        "expected a number or an exact string"
                     )
+    _check_size(len(raw), max((len(r) for r in raw if isinstance(r, list)), default=0), where)
     matrix = exact_matrix(raw, where, irrational=True)
     for key in ("title", "source"):
         if key in data and not isinstance(data[key], str):
@@ -109,8 +119,26 @@ def _is_number(cell: str) -> bool:
     return True
 
 
+def _shown(text: str, width: int = 60) -> str:
+    """``text`` as echoed in a message: at most ``width`` characters."""
+    return text if len(text) <= width else f"{text[:width - 20]}...({len(text):,} characters)"
+
+
+def _check_size(n: int, g: int, where: str) -> None:
+    """Refuse matrices over the documented size limits (docs/limits.rst) before any work is done."""
+    if g > limits.MAX_COLUMNS:
+        raise LimitError(f"{where}: {g:,} columns (grasp motion components) is over the limit of "
+                         f"{limits.MAX_COLUMNS:,} (symclosure.limits.MAX_COLUMNS)")
+    if n > limits.MAX_ROWS:
+        raise LimitError(f"{where}: {n:,} rows (constraints) is over the limit of {limits.MAX_ROWS:,} "
+                         "(symclosure.limits.MAX_ROWS)")
+
+
 def _read_csv(text: str, where: str) -> MatrixInput:
-    lines = [(k + 1, row) for k, row in enumerate(csv.reader(io.StringIO(text)))]
+    try:
+        lines = [(k + 1, row) for k, row in enumerate(csv.reader(io.StringIO(text)))]
+    except csv.Error as exc:
+        raise InputError(f"{where}: not a readable CSV file ({exc}); expected one row of M per line") from None
     lines = [(k, [c.strip() for c in row]) for k, row in lines if row and not row[0].lstrip().startswith("#")]
     lines = [(k, row) for k, row in lines if any(row)]
     if not lines:
@@ -123,6 +151,7 @@ def _read_csv(text: str, where: str) -> MatrixInput:
         if not lines:
             raise InputError(f"{where}: a header line but no matrix rows")
     width = len(lines[0][1])
+    _check_size(len(lines), width, where)
     rows = []
     for i, (line, row) in enumerate(lines):
         if len(row) != width:
@@ -142,22 +171,12 @@ def read_matrix(path) -> MatrixInput:
     """
     path = Path(path)
     where = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{where}: no such file") from None
-    except IsADirectoryError:
-        raise InputError(f"{where}: is a directory, expected a matrix file") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{where}: not a UTF-8 text file") from None
-    except OSError as exc:
-        raise InputError(f"{where}: cannot read ({exc.strerror})") from None
+    suffix = path.suffix.lower()
+    if suffix not in (".json", ".csv"):
+        raise InputError(f"{where}: unknown file type {suffix or '(none)'!r}; expected .json or .csv "
+                         "(or a .toml hand model)")
+    text = read_text(path, "a matrix file (.json or .csv)")
     if not text.strip():
         raise InputError(f"{where}: the file is empty; expected a matrix")
-    suffix = path.suffix.lower()
-    if suffix == ".json":
-        return _read_json(text, where)
-    if suffix == ".csv":
-        return _read_csv(text, where)
-    raise InputError(f"{where}: unknown file type {suffix or '(none)'!r}; expected .json or .csv (or a .toml hand model)")
+    return _read_json(text, where) if suffix == ".json" else _read_csv(text, where)
 
