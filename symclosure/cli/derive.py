@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
+from symclosure.cli.options import add_at
+
 HELP = "write the LaTeX derivation of a hand model (J, X, K, P, S, M, verdict)"
 
 
 def add_arguments(parser) -> None:
     """Arguments of ``symclosure derive MODEL.toml [--at ...] -o OUT.tex [--fragment]``."""
     parser.add_argument("model", metavar="MODEL", help="a model file (.toml)")
-    parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
-                        help="configuration coordinate, e.g. theta_1_1=30deg, x_1=-1/2 (repeat or separate by "
-                             "commas); defaults to the file's [configuration]")
+    add_at(parser)
     parser.add_argument("-o", "--output", required=True, metavar="OUT.tex", help="the LaTeX file to write")
     parser.add_argument("--fragment", action="store_true",
                         help="write only the equations (amsmath), for \\input into a paper")
