@@ -2,6 +2,6 @@
 
 import sys
 
-from symclosure.latex.derivation import main
+from symclosure.latex.document import main
 
 sys.exit(main())

@@ -8,15 +8,17 @@ from pathlib import Path
 import pytest
 import sympy
 
-from symclosure.latex import derivation as lx
+from symclosure.latex import comparisons
+from symclosure.latex.printer import TIME
+from symclosure.latex import document as lx
 from symclosure.cli import derive as derive_cli
 from symclosure.errors import InputError
-from symclosure.latex.derivation import SymclosureLatexPrinter, derivation_document, latex, velocity, write_derivation
+from symclosure.latex import SymclosureLatexPrinter, derivation_document, latex, velocity, write_derivation
 from symclosure.model import fourbar, tendon
 from symclosure.model.modelfile import load
 
 DERIVATIONS = Path(__file__).resolve().parents[2] / "derivations"
-MODELS = sorted(p.stem for p in DERIVATIONS.glob("*.toml"))
+MODELS = sorted(p.stem for p in DERIVATIONS.glob("*.toml") if p.name != comparisons.COMPARISONS_FILE.name)
 FAST = ["fig2b", "fig3c", "fig3d", "fig4"]  # fragments compiled (every full document is compiled below)
 
 # The paper's printed matrices, typed from the paper.
@@ -65,8 +67,8 @@ def test_symbol_names_read_like_the_paper():
 def test_velocities_are_dotted():
     assert latex(velocity("theta_2_1")) == r"\dot{\theta}_{2,1}"
     assert latex(velocity("u_x")) == r"\dot{u}_{x}"
-    assert latex(sympy.Derivative(sympy.Function("x_1")(lx.TIME), (lx.TIME, 2))) == r"\ddot{x}_{1}"
-    assert latex(sympy.Function("x_1")(lx.TIME)) == r"x_{1}"
+    assert latex(sympy.Derivative(sympy.Function("x_1")(TIME), (TIME, 2))) == r"\ddot{x}_{1}"
+    assert latex(sympy.Function("x_1")(TIME)) == r"x_{1}"
 
 
 def test_matrices_are_bmatrix_and_bold():
@@ -206,7 +208,7 @@ def test_eq56_symbolic_in_the_cable_angles():
         r = sympy.rem(sympy.expand(r), S**2 - RS, S)
         assert sympy.expand(r) == 0
     # and the form the document prints is eq. 56 as typed here
-    assert (lx._paper_eq56().doit() - EQ56).applyfunc(sympy.simplify) == sympy.zeros(3, 3)
+    assert (comparisons.printed_matrix(comparisons.comparisons_for("fig3d.toml")[0], display=True).doit() - EQ56).applyfunc(sympy.simplify) == sympy.zeros(3, 3)
     text = derivation_document(DERIVATIONS / "fig3d.toml")
     assert "exactly eq. 56's third row" in text and "needs a convention" in text
 
