@@ -23,9 +23,10 @@ from fractions import Fraction
 
 import cdd.gmp as cdd
 
-from symclosure.exact.linalg import primitive
+from symclosure.exact.linalg import primitive, rank
 
 __all__ = [
+    "check_split",
     "cone_generators",
     "implicit_equalities",
     "positive_weights",
@@ -152,19 +153,64 @@ def _how(status: int) -> str:
     return f"exited with status {os.WEXITSTATUS(status)}"
 
 
-def _solve(array, lin_set=(), objective=None, maximize=True) -> LPSolution:
-    """Solve an exact LP with cddlib's dual simplex, isolated in a child process;
-    if that crashes, with the criss-cross method (slower, but it did not crash), isolated too."""
+def _solve(array, lin_set=(), objective=None, maximize=True, accept=None):
+    """Solve an exact LP with cddlib, isolated in a child process, and return ``accept(solution)``.
+
+    cddlib is a proposer too: ``accept`` turns its solution into what the caller
+    uses and checks that exactly, returning None when it does not hold. The dual
+    simplex goes first; if it crashes or its answer fails the check, the
+    criss-cross method (slower) is tried. If both fail, ArithmeticError: a
+    bug, never a verdict.
+    """
     args = (array, lin_set, objective, maximize)
     said = []
     for solver in (cdd.LPSolverType.DUAL_SIMPLEX, cdd.LPSolverType.CRISS_CROSS):
         kind, value = _run_isolated(_solve_here, *args, solver)
         if kind == "ok":
-            return value
-        if kind == "error":
-            raise ArithmeticError(f"exact LP failed: {value}")  # a bug, never a verdict
-        said.append(f"{solver.name.lower()}: {value}")
-    raise ArithmeticError("cddlib's exact LP crashed with both solvers (" + "; ".join(said) + ")")
+            result = value if accept is None else accept(value)
+            if result is not None:
+                return result
+            value = "its answer failed the exact check"
+        said.append(f"{solver.name.lower().replace('_', ' ')}: {value}")
+    raise ArithmeticError("cddlib's exact LP failed with both solvers (" + "; ".join(said) + ")")
+
+
+def _products(rows, v) -> list[Fraction]:
+    return [sum((a * b for a, b in zip(r, v)), Fraction(0)) for r in rows]
+
+
+def _left_zero(rows, g: int, lam) -> bool:
+    """``lambda^T M = 0``, exactly."""
+    return all(sum((x * r[j] for x, r in zip(lam, rows) if x), Fraction(0)) == 0 for j in range(g))
+
+
+def check_split(rows, g: int, E, weights, motion) -> bool:
+    """Exactly: the weights prove every row of E an implicit equality and the motion proves no other is.
+
+    ``weights`` >= 0 with support E and ``lambda^T M = 0`` (None iff E is
+    empty); ``motion`` with ``M_E w = 0`` and ``M_i w > 0`` off E (None iff E
+    is every row). These two facts determine E (eq. 36-38).
+
+    >>> check_split([[1, -1, 0], [-1, 0, 1], [0, 1, -1], [1, 0, 0]], 3, {0, 1, 2}, (1, 1, 1, 0), (1, 1, 1))
+    True
+    >>> check_split([[1, 0], [0, 1]], 2, set(), None, (1, -1))
+    False
+    """
+    n = len(rows)
+    if (weights is None) != (not E) or (motion is None) != (len(E) == n):
+        return False
+    if weights is not None:
+        if len(weights) != n or any(x < 0 for x in weights) or {i for i, x in enumerate(weights) if x} != set(E):
+            return False
+        if not _left_zero(rows, g, weights):
+            return False
+    if motion is not None:
+        if len(motion) != g:
+            return False
+        values = _products(rows, motion)
+        if any(v != 0 if i in E else v <= 0 for i, v in enumerate(values)):
+            return False
+    return True
 
 
 def split(rows, g: int) -> tuple[frozenset[int], Vector | None, Vector | None]:
@@ -174,6 +220,8 @@ def split(rows, g: int) -> tuple[frozenset[int], Vector | None, Vector | None]:
     Because C is a cone, every optimum has ``t_i = 1`` off E and ``t_i = 0``
     on E, so the optimal ``w`` is strict off E; and every optimal dual has
     ``y_i >= 1`` on E and 0 elsewhere: ``y^T M = 0`` with support E.
+    cddlib's answer is only a proposal: it is returned after :func:`check_split`
+    has proved it exactly.
 
     Returns ``(E, weights, motion)``: weights None when E is empty, motion
     None when E is every row; both primitive integer vectors.
@@ -189,35 +237,42 @@ def split(rows, g: int) -> tuple[frozenset[int], Vector | None, Vector | None]:
     for i in range(n):  # 1 - t_i >= 0 and t_i >= 0
         array.append([1, *([0] * g), *(-int(k == i) for k in range(n))])
         array.append([0, *([0] * g), *(int(k == i) for k in range(n))])
-    lp = _solve(array, objective=[0] * (g + 1) + [1] * n)
-    x = lp.primal_solution
-    E = frozenset(i for i in range(n) if x[g + i] == 0)
-    if any(x[g + i] != 1 for i in range(n) if i not in E):  # pragma: no cover - contradicts the LP theory
-        raise ArithmeticError("exact LP optimum is not 0/1 in t")
-    motion = primitive(x[:g]) if len(E) < n else None
-    weights = None
-    if E:
-        y = dict((i, v) for i, v in lp.dual_solution if i < n)
-        weights = primitive([y.get(i, Fraction(0)) for i in range(n)])
-        if {i for i, v in enumerate(weights) if v > 0} != E:  # a degenerate dual: ask directly
-            weights = positive_weights(rows, g, E)
-    return E, weights, motion
+
+    def accept(lp):
+        x = lp.primal_solution
+        E = frozenset(i for i in range(n) if x[g + i] == 0)
+        motion = primitive(x[:g]) if len(E) < n else None
+        weights = None
+        if E:
+            y = dict((i, v) for i, v in lp.dual_solution if i < n)
+            weights = primitive([y.get(i, Fraction(0)) for i in range(n)]) if y else None
+            if weights is None or {i for i, v in enumerate(weights) if v > 0} != E:  # a degenerate dual
+                try:
+                    weights = positive_weights(rows, g, E)
+                except ArithmeticError:  # E itself is wrong: try the other solver
+                    return None
+        return (E, weights, motion) if check_split(rows, g, E, weights, motion) else None
+
+    return _solve(array, objective=[0] * (g + 1) + [1] * n, accept=accept)
 
 
 def implicit_equalities(rows, g: int) -> frozenset[int]:
-    """Rows that vanish on all of ``{w : M w >= 0}``.
+    """Rows that vanish on all of ``{w : M w >= 0}``, proved: the E of :func:`split`.
+
+    cddlib's own ``implicit_linearity_rows`` is not used: it has returned wrong
+    rows on near-degenerate systems. Here E comes with weights and a motion
+    that :func:`check_split` has verified exactly.
 
     >>> sorted(implicit_equalities([[1, -1, 0], [-1, 0, 1], [0, 1, -1]], 3))
     [0, 1, 2]
     >>> sorted(implicit_equalities([[1, 0], [0, 1]], 2))
     []
     """
-    mat = cdd.matrix_from_array([[0, *r] for r in rows], rep_type=cdd.RepType.INEQUALITY)
-    return frozenset(cdd.implicit_linearity_rows(mat))
+    return split(rows, g)[0]
 
 
 def strict_motion(rows, g: int, equalities=frozenset()) -> Vector:
-    """A motion with ``m_i w = 0`` on ``equalities`` and ``m_i w > 0`` elsewhere.
+    """A motion with ``m_i w = 0`` on ``equalities`` and ``m_i w > 0`` elsewhere, checked exactly.
 
     Solves ``max t`` subject to those equalities, ``m_i w >= t`` on the other
     rows, ``t <= 1`` and ``|w_j| <= 1``. ``equalities`` must be the implicit
@@ -239,14 +294,19 @@ def strict_motion(rows, g: int, equalities=frozenset()) -> Vector:
         e[j] = 1
         array.append([1, *[-x for x in e], 0])  # 1 - w_j >= 0
         array.append([1, *e, 0])  # 1 + w_j >= 0
-    lp = _solve(array, lin, objective=[0] * (g + 1) + [1])
-    if not lp.obj_value > 0:
-        raise ArithmeticError("no strict motion: the given equalities are not the implicit ones")
-    return primitive(lp.primal_solution[:g])
+
+    def accept(lp):
+        if not lp.obj_value > 0:
+            raise ArithmeticError("no strict motion: the given equalities are not the implicit ones")
+        w = primitive(lp.primal_solution[:g])
+        values = _products(rows, w)
+        return w if all(v == 0 if i in equalities else v > 0 for i, v in enumerate(values)) else None
+
+    return _solve(array, lin, objective=[0] * (g + 1) + [1], accept=accept)
 
 
 def positive_weights(rows, g: int, support) -> Vector:
-    """Weights ``lambda_i >= 1`` on ``support`` (0 elsewhere) with ``lambda^T M = 0``.
+    """Weights ``lambda_i >= 1`` on ``support`` (0 elsewhere) with ``lambda^T M = 0``, checked exactly.
 
     Such weights exist exactly when every row of ``support`` is an implicit
     equality; returned as a primitive integer vector over all rows.
@@ -264,9 +324,20 @@ def positive_weights(rows, g: int, support) -> Vector:
         e = [0] * k
         e[a] = 1
         array.append([-1, *e])
-    lp = _solve(array, lin, objective=[0] + [1] * k, maximize=False)
-    lam = dict(zip(support, lp.primal_solution))
-    return primitive([lam.get(i, Fraction(0)) for i in range(len(rows))])
+
+    def accept(lp):
+        lam = dict(zip(support, lp.primal_solution))
+        weights = primitive([lam.get(i, Fraction(0)) for i in range(len(rows))])
+        ok = all((x > 0) == (i in lam) for i, x in enumerate(weights)) and _left_zero(rows, g, weights)
+        return weights if ok else None
+
+    return _solve(array, lin, objective=[0] + [1] * k, maximize=False, accept=accept)
+
+
+def _generators_here(rows):
+    mat = cdd.matrix_from_array([[0, *r] for r in rows], rep_type=cdd.RepType.INEQUALITY)
+    gen = cdd.copy_generators(cdd.polyhedron_from_matrix(mat))
+    return [tuple(row) for row in gen.array], set(gen.lin_set)
 
 
 def cone_generators(rows, g: int) -> tuple[list[Vector], list[Vector]]:
@@ -274,15 +345,27 @@ def cone_generators(rows, g: int) -> tuple[list[Vector], list[Vector]]:
 
     Meant for the reduced free cone of an undetermined grasp only; on a
     full-dimensional cone with many rows, the number of rays explodes.
+    cddlib runs in a child process; each vector it returns is checked exactly
+    (lineality: ``R l = 0``, independent; ray: ``R r >= 0`` with tight rows of
+    rank ``g - dim L - 1``, so extreme). That the list is complete rests on cddlib.
 
     >>> cone_generators([[1, 0], [0, 1]], 2)
     ([], [(Fraction(1, 1), Fraction(0, 1)), (Fraction(0, 1), Fraction(1, 1))])
     """
-    mat = cdd.matrix_from_array([[0, *r] for r in rows], rep_type=cdd.RepType.INEQUALITY)
-    gen = cdd.copy_generators(cdd.polyhedron_from_matrix(mat))
+    kind, value = _run_isolated(_generators_here, [list(r) for r in rows])
+    if kind != "ok":
+        raise ArithmeticError(f"cddlib's double description failed: {value}")
+    array, lin_set = value
     lineality, rays = [], []
-    for i, row in enumerate(gen.array):
+    for i, row in enumerate(array):
         if row[0] != 0:  # the vertex at the origin
             continue
-        (lineality if i in gen.lin_set else rays).append(primitive(row[1:]))
+        (lineality if i in lin_set else rays).append(primitive(row[1:]))
+    if any(any(_products(rows, v)) for v in lineality) or rank(lineality, g) != len(lineality):
+        raise ArithmeticError("cddlib's lineality vectors are not independent vectors of the lineality space")
+    for r in rays:
+        values = _products(rows, r)
+        tight = [row for row, v in zip(rows, values) if v == 0]
+        if not any(r) or any(v < 0 for v in values) or rank(tight, g) != g - len(lineality) - 1:
+            raise ArithmeticError("cddlib returned a vector that is not an extreme ray of the cone")
     return lineality, sorted(rays, reverse=True)

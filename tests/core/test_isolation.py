@@ -63,7 +63,7 @@ def test_dual_simplex_crash_falls_back_to_criss_cross(monkeypatch, capfd):
 
 def test_both_solvers_crashing_is_an_error_not_a_verdict(monkeypatch):
     monkeypatch.setattr(cone, "_solve_here", lambda *args: _noisy_crash())
-    with pytest.raises(ArithmeticError, match="crashed with both solvers"):
+    with pytest.raises(ArithmeticError, match="failed with both solvers"):
         cone.split([[1, 0], [0, 1]], 2)
 
 
