@@ -33,10 +33,11 @@ from symclosure.exact import linalg
 from symclosure.core.certificate import FreeCone, Verdict
 from symclosure.core.propose import propose_split
 
-__all__ = ["EXACT_LP", "PROPOSED", "exact_split", "rational_pieces"]
+__all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "exact_split", "rational_pieces"]
 
 Vector = tuple[Fraction, ...]
 PROPOSED = "float proposal (HiGHS), exact check"
+REDUCED = "float proposal on a reduced basis (HiGHS), exact check"
 EXACT_LP = "exact LP (cdd.gmp)"
 
 
@@ -174,10 +175,17 @@ def rational_pieces(matrix, g: int, method: str = "auto"):
     # the same cone, the same equalities; weights convert back as lambda_i = d_i lambda'_i.
     d = [lcm(*(x.denominator for x in row)) for row in matrix]
     matrix = [[x.numerator * (di // x.denominator) for x in row] for row, di in zip(matrix, d)]
-    split = _exact_from_proposal(matrix, g) if method == "auto" else None
-    used = PROPOSED
-    if split is None:
-        split, used = exact_split(matrix, g), EXACT_LP
+    split, used = None, EXACT_LP
+    if method == "auto":  # floats propose, exact code checks: the plain proposal, then one on a reduced basis
+        from symclosure.core.reduced import reduced_split
+
+        for propose, label in ((_exact_from_proposal, PROPOSED), (reduced_split, REDUCED)):
+            split = propose(matrix, g)
+            if split is not None:
+                used = label
+                break
+    if split is None:  # the last resort: cdd.gmp's exact LP (its answer checked exactly too)
+        split = exact_split(matrix, g)
     E, weights, motion = split
     if weights is not None:
         weights = linalg.primitive([w * di for w, di in zip(weights, d)])
