@@ -46,20 +46,16 @@ FILE.toml`` (:mod:`symclosure.cli.check`).
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 import mpmath
 import sympy
-from sympy.parsing.sympy_parser import (
-    auto_number,
-    convert_xor,
-    parse_expr,
-    rationalize,
-)
 from sympy.polys.polyerrors import NotAlgebraic, PolynomialError
 
-__all__ = ["SecondOrderCheck", "check_second_order_report"]
+from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, degree_bound, parse
+from symclosure.verify.inputs import MAX_ECHO, echo
+
+__all__ = ["MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report", "system_functions"]
 
 
 @dataclass(frozen=True)
@@ -77,37 +73,48 @@ class _Fail(Exception):
 
 _FUNCS = {"sqrt": sympy.sqrt, "sin": sympy.sin, "cos": sympy.cos, "tan": sympy.tan, "exp": sympy.exp,
           "log": sympy.log, "atan": sympy.atan, "asin": sympy.asin, "acos": sympy.acos, "pi": sympy.pi,
-          "E": sympy.E, "Rational": sympy.Rational, "Integer": sympy.Integer, "Float": sympy.Float}
-_CHARS = re.compile(r"[0-9A-Za-z_+\-*/^().,\s]*")
-_MAX_POWER = 10_000  # exponents beyond this are refused, never expanded
+          "E": sympy.E, "Rational": sympy.Rational, "Integer": sympy.Integer}
+
+#: Highest Taylor order of an escape path's leading coefficient that the checker computes.
+MAX_TAYLOR_ORDER = 32
+#: Most characters of a free-text field (``reason``, ``notes``, ``system.name``).
+MAX_TEXT_CHARS = 100_000
+
+_REPORT_KEYS = {"verdict", "order", "reason", "system", "matrix", "first_order", "second_order", "notes",
+                "heuristic"}
+_SYSTEM_KEYS = {"name", "variables", "constraints", "at"}
+_SECOND_KEYS = {"weights", "weights_unique", "basis", "form", "reduced_form", "minors", "minor_signs", "inertia",
+                "escape"}
+_ESCAPE_KEYS = {"direction", "acceleration", "leading"}
+_LEADING_KEYS = {"order", "coefficient", "identically_zero"}
 
 
 def _parse(text, names: dict, what: str) -> sympy.Expr:
-    if not isinstance(text, str) or not _CHARS.fullmatch(text) or "__" in text:
-        raise _Fail(f"{what}: {text!r} is not an exact expression")
-    for ident in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", text):
-        if ident not in names and ident not in _FUNCS:
-            raise _Fail(f"{what}: unknown name {ident!r}")
-    for exponent in re.findall(r"(?:\d+(?:\.\d*)?|\.\d+)[eE]([+-]?\d+)", text):
-        if abs(int(exponent)) > _MAX_POWER:
-            raise _Fail(f"{what}: {text!r} has a decimal exponent beyond {_MAX_POWER}")
-    options = dict(transformations=(auto_number, convert_xor, rationalize))
+    """An exact expression, read by the verifier's bounded parser (:mod:`symclosure.verify.expressions`)."""
     try:
-        # A power such as 9**9**9**9 is refused before anything tries to expand it.
-        raw = parse_expr(text, local_dict={**_FUNCS, **names}, evaluate=False, **options,
-                         global_dict={"__builtins__": {}, "Add": sympy.Add, "Mul": sympy.Mul, "Pow": sympy.Pow})
-        for node in sympy.preorder_traversal(raw):
-            if isinstance(node, sympy.Pow) and node.exp.is_number and sympy.N(abs(node.exp), 5) > _MAX_POWER:
-                raise _Fail(f"{what}: {text!r} raises to a power beyond {_MAX_POWER}")
-        e = parse_expr(text, local_dict={**_FUNCS, **names}, global_dict={"__builtins__": {}},
-                       evaluate=True, **options)
-    except _Fail:
-        raise
-    except Exception as exc:  # noqa: BLE001 - any parse failure is a problem of the report
-        raise _Fail(f"{what}: cannot read {text!r} ({exc})") from None
-    if e.has(sympy.Float):
-        raise _Fail(f"{what}: {text!r} holds a float")
-    return e
+        return parse(text, names, what, _FUNCS)
+    except ValueError as exc:
+        raise _Fail(str(exc)) from None
+
+
+def _keys(obj: dict, allowed: set, what: str) -> None:
+    unknown = sorted(map(str, set(obj) - allowed))
+    if unknown:
+        raise _Fail(f"{what} has the unknown key {echo(unknown[0])}; expected only {', '.join(sorted(allowed))}")
+
+
+def _show(e) -> str:
+    """An exact value as text, cut to MAX_ECHO characters (never a whole huge number)."""
+    try:
+        text = sympy.sstr(e)
+    except ValueError:  # an integer beyond Python's int/str limit
+        return "a number too large to print"
+    return text if len(text) <= MAX_ECHO else f"{text[:MAX_ECHO]}... ({len(text)} characters)"
+
+
+def _text(obj, what: str) -> None:
+    if not isinstance(obj, str) or len(obj) > MAX_TEXT_CHARS:
+        raise _Fail(f"{what} must be a string of at most MAX_TEXT_CHARS = {MAX_TEXT_CHARS:,} characters")
 
 
 # -- an exact sign, independent of symclosure.exact.sign ---------------------------------
@@ -208,20 +215,13 @@ def _cancels(e) -> bool:
         return False
 
 
-def _sign(e, what: str) -> int:
+def _strict(e, what: str) -> int:
+    """+1 or -1, proved by an interval that excludes 0; never 0 (refused when not proved)."""
     e = sympy.sympify(e)
-    if e.free_symbols:
-        raise _Fail(f"{what}: {e} is not a number")
     if e.is_Rational:
-        return 1 if e > 0 else (-1 if e < 0 else 0)
-    try:
-        if sympy.minimal_polynomial(e, sympy.Symbol("z")) == sympy.Symbol("z"):
-            return 0
-        algebraic = True
-    except (NotAlgebraic, NotImplementedError, PolynomialError):
-        algebraic = False
-        if _cancels(e):
-            return 0
+        if e == 0:
+            raise _Fail(f"{what}: {echo(e)} is 0")
+        return 1 if e > 0 else -1
     for dps in (30, 60, 120, 240, 480, 960):
         with mpmath.workdps(dps):
             try:
@@ -232,8 +232,76 @@ def _sign(e, what: str) -> int:
                 return 1
             if x.b < 0:
                 return -1
-    raise _Fail(f"{what}: the sign of {e} could not be proved"
-                + ("" if algebraic else " (transcendental, not shown to be 0)"))
+    raise _Fail(f"{what}: {_show(e)} is not proved nonzero")
+
+
+def _defined(e, at: dict, what: str) -> None:
+    """Prove e analytic (so finite and defined) at the point ``at`` (for a number: ``at = {}``).
+
+    Every division is by a sub-expression proved nonzero there, every
+    non-integer power and ``log`` has an argument proved > 0, every ``tan``
+    a cosine proved nonzero, every ``asin``/``acos`` an argument proved
+    inside (-1, 1). Signs are proved by intervals that exclude 0, never by a
+    zero test, so ``(sin(1)**2 + cos(1)**2 - 1)/(sin(2)**2 + cos(2)**2 - 1)``
+    (0/0) is refused. Near such a point the composed function is analytic, so
+    its derivatives and Taylor coefficients are defined.
+    """
+    for node in sympy.preorder_traversal(e):
+        if node.is_Pow:
+            base, ex = node.args
+            if not ex.is_Rational:
+                if ex.free_symbols or not (base is sympy.E):
+                    _fail_positive(base, at, what, "the base of a real power")
+                continue
+            if ex.is_Integer and ex >= 0:
+                continue
+            if ex.is_Integer:
+                _strict(base.xreplace(at), f"{what}: a denominator")
+            elif _strict(base.xreplace(at), f"{what}: the argument of a root") < 0:
+                raise _Fail(f"{what}: the argument of a root is negative at w0")
+        elif isinstance(node, sympy.log):
+            _fail_positive(node.args[0], at, what, "the argument of log")
+        elif isinstance(node, sympy.tan):
+            _strict(sympy.cos(node.args[0]).xreplace(at), f"{what}: cos of the argument of tan")
+        elif isinstance(node, (sympy.asin, sympy.acos)):
+            x = node.args[0].xreplace(at)
+            if _strict(1 - x, f"{what}: 1 - (argument of asin/acos)") < 0 or \
+                    _strict(1 + x, f"{what}: 1 + (argument of asin/acos)") < 0:
+                raise _Fail(f"{what}: the argument of asin/acos is outside (-1, 1) at w0")
+        elif node.is_Function and not isinstance(node, (sympy.sin, sympy.cos, sympy.exp, sympy.atan)):
+            raise _Fail(f"{what}: the function {node.func} is not supported by the checker")
+
+
+def _fail_positive(x, at, what, which):
+    if _strict(x.xreplace(at), f"{what}: {which}") < 0:
+        raise _Fail(f"{what}: {which} is negative at w0")
+
+
+def _sign(e, what: str) -> int:
+    """The exact sign of a number already proved defined (:func:`_defined`)."""
+    e = sympy.sympify(e)
+    if e.free_symbols:
+        raise _Fail(f"{what}: {_show(e)} is not a number")
+    if e.is_Rational:
+        return 1 if e > 0 else (-1 if e < 0 else 0)
+    degree = degree_bound(e)
+    algebraic = degree is not None
+    if algebraic and degree <= MAX_ALGEBRAIC_DEGREE:
+        try:
+            if sympy.minimal_polynomial(e, sympy.Symbol("z")) == sympy.Symbol("z"):
+                return 0
+        except (NotAlgebraic, NotImplementedError, PolynomialError):
+            algebraic = False
+    if not algebraic and _cancels(e):
+        return 0
+    try:
+        return _strict(e, what)
+    except _Fail:
+        pass
+    why = (f" (degree up to {degree}, beyond MAX_ALGEBRAIC_DEGREE = {MAX_ALGEBRAIC_DEGREE})"
+           if degree is not None and degree > MAX_ALGEBRAIC_DEGREE
+           else "" if algebraic else " (transcendental, not shown to be 0)")
+    raise _Fail(f"{what}: the sign of {_show(e)} could not be proved{why}")
 
 
 def _zero(e, what: str) -> bool:
@@ -251,7 +319,7 @@ def _rank(rows, what: str) -> int:
             continue
         A[r], A[piv] = A[piv], A[r]
         for i in range(r + 1, len(A)):
-            f = A[i][c] / A[r][c]
+            f = A[i][c] / A[r][c]  # the pivot is proved nonzero
             A[i] = [sympy.expand(a - f * b) for a, b in zip(A[i], A[r])]
         r += 1
     return r
@@ -265,18 +333,56 @@ def _list(obj, what, length=None):
     return obj
 
 
-def _check(report: dict, first_order: bool, checked: list):
+def _number(x, what: str) -> sympy.Expr:
+    """A number of the report, parsed and proved finite and defined."""
+    e = _parse(x, {}, what)
+    if e.free_symbols:
+        raise _Fail(f"{what}: {echo(x)} is not a number")
+    _defined(e, {}, what)
+    return e
+
+
+def _equal(a, b, what: str) -> bool:
+    """a = b, both proved defined near w0: exactly (a zero difference, or exact cancellation of functions)."""
+    d = sympy.expand(a - b)
+    if d == 0:
+        return True
+    if d.free_symbols:
+        return _cancels(d)
+    try:
+        return _sign(d, what) == 0
+    except _Fail:
+        return False
+
+
+def _index(obj, n: int, what: str) -> int:
+    if type(obj) is not int or not 0 <= obj < n:
+        raise _Fail(f"{what} must be a row index below {n}")
+    return obj
+
+
+def _check(report: dict, first_order: bool, checked: list, given=None):
     if not isinstance(report, dict):
         raise _Fail("the report is not a JSON object")
+    _keys(report, _REPORT_KEYS, "the report")
     sysj = report.get("system")
     if not isinstance(sysj, dict):
         raise _Fail("the report's 'system' (the constraint functions) is missing or not an object")
+    _keys(sysj, _SYSTEM_KEYS, "system")
+    for key in ("reason",):
+        if key in report:
+            _text(report[key], key)
+    if "name" in sysj:
+        _text(sysj["name"], "system.name")
+    if "notes" in report:
+        for k, x in enumerate(_list(report["notes"], "notes")):
+            _text(x, f"notes[{k}]")
     names = _list(sysj.get("variables"), "system.variables")
     if not names:
         raise _Fail("system.variables is empty")
     for j, v in enumerate(names):
         if not isinstance(v, str) or not v.isidentifier() or v in _FUNCS or v.startswith("_"):
-            raise _Fail(f"system.variables[{j}] = {v!r} is not a variable name")
+            raise _Fail(f"system.variables[{j}] = {echo(v)} is not a variable name")
     if len(set(names)) != len(names):
         raise _Fail("system.variables has a repeated name")
     syms = {v: sympy.Symbol(v, real=True) for v in names}
@@ -288,18 +394,45 @@ def _check(report: dict, first_order: bool, checked: list):
     for i, c in enumerate(cons):
         if not isinstance(c, dict):
             raise _Fail(f"system.constraints[{i}] is not an object with 'name' and 'phi'")
-    rows = [str(c.get("name", i)) for i, c in enumerate(cons)]
+        _keys(c, {"name", "phi"}, f"system.constraints[{i}]")
+        if "name" in c and not (isinstance(c["name"], str) and c["name"]):
+            raise _Fail(f"system.constraints[{i}].name must be a non-empty string")
+    rows = [c.get("name", f"phi_{i + 1}") for i, c in enumerate(cons)]
+    if len(set(rows)) != len(rows):
+        raise _Fail("system.constraints: constraint names must be unique")
+    for i, c in enumerate(cons):
+        if not isinstance(c.get("phi"), str):
+            raise _Fail(f"system.constraints[{i}].phi must be an expression as a string, not {echo(c.get('phi'))}")
     phis = [_parse(c.get("phi"), syms, f"system.constraints[{i}].phi") for i, c in enumerate(cons)]
-    w0 = [_parse(str(x), {}, f"system.at[{j}]") for j, x in enumerate(_list(sysj.get("at"), "system.at", g))]
+    w0 = [_number(x, f"system.at[{j}]") for j, x in enumerate(_list(sysj.get("at"), "system.at", g))]
     at = dict(zip(X, w0))
     n = len(phis)
     for name, phi in zip(rows, phis):
+        _defined(phi, at, f"phi {name}")
+    checked.append("every constraint function is analytic at w0 (denominators, roots and logs proved nonzero "
+                   "or positive there)")
+    if given is not None:
+        _same_system(given, names, rows, phis, w0, syms)
+        checked.append("the report is about the given constraint system")
+    for name, phi in zip(rows, phis):
         if not _zero(phi.xreplace(at), f"phi {name} at w0"):
-            raise _Fail(f"constraint {name} is not active at w0 (phi(w0) = {phi.xreplace(at)})")
+            raise _Fail(f"constraint {name} is not active at w0 (phi(w0) = {_show((phi.xreplace(at)))})")
     checked.append(f"every constraint is active at w0 ({n} constraints, g = {g})")
     grads = [[sympy.diff(phi, x) for x in X] for phi in phis]
     M = [[sympy.expand(d.xreplace(at)) for d in row] for row in grads]
     H = [sympy.Matrix(g, g, lambda a, b: sympy.diff(grads[i][a], X[b]).xreplace(at)) for i in range(n)]
+    if "matrix" in report:
+        rep = _list(report["matrix"], "matrix", n)
+        for i in range(n):
+            row = _list(rep[i], f"matrix[{i}]", g)
+            for j in range(g):
+                if not _equal(M[i][j], _number(row[j], f"matrix[{i}][{j}]"), f"matrix[{i}][{j}]"):
+                    raise _Fail(f"matrix[{i}][{j}] is not d phi_{i} / d {names[j]} at w0 = {_show((M[i][j]))}")
+        checked.append("matrix = the gradients of the functions at w0")
+    if "heuristic" in report:
+        if not isinstance(report["heuristic"], dict):
+            raise _Fail("heuristic must be an object")
+        checked.append("heuristic: the paper's §V neighbour study, which is not a proof: not evidence, not checked")
 
     fo = report.get("first_order")
     if fo is not None and not isinstance(fo, dict):
@@ -310,30 +443,35 @@ def _check(report: dict, first_order: bool, checked: list):
     order = report.get("order")
     verdict = report.get("verdict")
     if verdict not in ("form-closed", "not-form-closed", "undetermined"):
-        raise _Fail(f"unknown verdict {verdict!r}; expected form-closed, not-form-closed or undetermined")
+        raise _Fail(f"unknown verdict {echo(verdict)}; expected form-closed, not-form-closed or undetermined")
     if type(order) is not int or order not in (1, 2):
-        raise _Fail(f"order is {order!r}; expected 1 or 2")
+        raise _Fail(f"order is {echo(order)}; expected 1 or 2")
     if order == 1:
         if fo is None or fo.get("verdict") != verdict:
             got = None if fo is None else fo.get("verdict")
-            raise _Fail(f"order 1 but the first-order verdict is {got!r}, not {verdict!r}")
+            raise _Fail(f"order 1 but the first-order verdict is {echo(got)}, not {echo(verdict)}")
+        if report.get("second_order") is not None:
+            raise _Fail("an order-1 report carries no 'second_order' certificate")
         return
     if fo is not None and fo.get("verdict") != "undetermined":
-        raise _Fail(f"order 2 is reached only when first order is undetermined, not {fo.get('verdict')!r}")
+        raise _Fail(f"order 2 is reached only when first order is undetermined, not {echo(fo.get('verdict'))}")
     so = report.get("second_order")
     if not isinstance(so, dict):
         raise _Fail("order 2 without a 'second_order' certificate")
-    lam = [_parse(str(x), {}, f"weights[{i}]") for i, x in enumerate(_list(so.get("weights"), "weights", n))]
+    _keys(so, _SECOND_KEYS, "second_order")
+    lam = [_number(x, f"weights[{i}]") for i, x in enumerate(_list(so.get("weights"), "weights", n))]
     signs = [_sign(x, f"weights[{i}]") for i, x in enumerate(lam)]
     if any(s < 0 for s in signs) or not any(s > 0 for s in signs):
         raise _Fail("weights must be >= 0 and not all zero")
     for j in range(g):
         s = sympy.expand(sum(lam[i] * M[i][j] for i in range(n)))
         if not _zero(s, f"(weights^T M)[{names[j]}]"):
-            raise _Fail(f"weights^T M is not zero (column {names[j]}: {s})")
+            raise _Fail(f"weights^T M is not zero (column {names[j]}: {_show((s))})")
     checked.append("weights >= 0, nonzero, weights^T M = 0: no strict first-order motion (Gordan)")
     S = [i for i in range(n) if signs[i] > 0]
-    Z = [[_parse(str(x), {}, f"basis[{k}][{j}]") for j, x in enumerate(_list(z, f"basis[{k}]", g))]
+    if "weights_unique" in so:
+        _unique(so["weights_unique"], fo, M, n, checked)
+    Z = [[_number(x, f"basis[{k}][{j}]") for j, x in enumerate(_list(z, f"basis[{k}]", g))]
          for k, z in enumerate(_list(so.get("basis"), "basis"))]
     for k, z in enumerate(Z):
         for i in S:
@@ -346,6 +484,14 @@ def _check(report: dict, first_order: bool, checked: list):
     Q = sympy.zeros(g, g)
     for i in S:
         Q += lam[i] * H[i]
+    if "form" in so:
+        rep = _list(so["form"], "form", g)
+        for a in range(g):
+            row = _list(rep[a], f"form[{a}]", g)
+            for b in range(g):
+                if not _equal(Q[a, b], _number(row[b], f"form[{a}][{b}]"), f"form[{a}][{b}]"):
+                    raise _Fail(f"form[{a}][{b}] is not (sum weights Hess phi)[{a}][{b}] = "
+                                f"{_show((sympy.expand(Q[a, b])))}")
     Zm = sympy.Matrix(Z).T if Z else sympy.zeros(g, 0)
     R = (Zm.T * Q * Zm).applyfunc(sympy.expand)
     k = len(Z)
@@ -353,31 +499,89 @@ def _check(report: dict, first_order: bool, checked: list):
     for a in range(k):
         row = _list(rep[a], f"reduced_form[{a}]", k)
         for b in range(k):
-            if not _zero(R[a, b] - _parse(str(row[b]), {}, f"reduced_form[{a}][{b}]"), f"reduced_form[{a}][{b}]"):
-                raise _Fail(f"reduced_form[{a}][{b}] is not Z^T (sum weights Hess phi) Z = {R[a, b]}")
+            if not _zero(R[a, b] - _number(row[b], f"reduced_form[{a}][{b}]"), f"reduced_form[{a}][{b}]"):
+                raise _Fail(f"reduced_form[{a}][{b}] is not Z^T (sum weights Hess phi) Z = {_show((R[a, b]))}")
     minors = [R[:m, :m].det() for m in range(1, k + 1)]
     claimed = _list(so.get("minor_signs"), "minor_signs", k)
     got = [_sign(x, f"minor {m + 1}") for m, x in enumerate(minors)]
-    if list(claimed) != got:
-        raise _Fail(f"leading principal minors have signs {got}, not {list(claimed)}")
+    if any(type(c) is not int for c in claimed) or list(claimed) != got:
+        raise _Fail(f"leading principal minors have signs {got}, not {echo(list(claimed))}")
     for m, x in enumerate(_list(so.get("minors"), "minors", k)):
-        if not _zero(minors[m] - _parse(str(x), {}, f"minors[{m}]"), f"minors[{m}]"):
-            raise _Fail(f"minor {m + 1} is {minors[m]}, not {x}")
+        if not _zero(minors[m] - _number(x, f"minors[{m}]"), f"minors[{m}]"):
+            raise _Fail(f"minor {m + 1} is {_show((minors[m]))}, not {echo(x)}")
     checked.append(f"reduced form and its leading principal minors recomputed (signs {got})")
+    if "inertia" in so:
+        _inertia(so["inertia"], R, k, checked)
+    definite = k > 0 and all(s == (-1) ** (m + 1) for m, s in enumerate(got))
+    escape = so.get("escape")
     if verdict == "form-closed":
-        if k == 0 or any(s != (-1) ** (m + 1) for m, s in enumerate(got)):
+        if not definite:
             raise _Fail("form-closed needs a negative definite reduced form: (-1)^k D_k > 0 for every k")
+        if escape is not None:
+            raise _Fail("a form-closed report carries no escape path")
         checked.append("form-closed at order 2: the reduced form is negative definite (Sylvester)")
-    elif verdict == "not-form-closed":
-        _escape(so.get("escape"), phis, X, w0, rows, checked)
+        return
+    if verdict == "not-form-closed":
+        _escape(escape, phis, X, w0, rows, checked)
+    if definite:
+        raise _Fail(f"the verdict is {verdict!r}, but the checked minors prove form-closure at order 2 "
+                    "(a negative definite reduced form)")
+    if verdict == "not-form-closed":
+        return
+    if escape is not None:
+        raise _Fail("an undetermined report carries no escape path (an escape would prove not-form-closed)")
+    else:
+        checked.append("undetermined at order 2: the reduced form is not negative definite (a claim of no proof)")
+
+
+def _unique(claim, fo, M, n, checked):
+    """weights_unique: the left kernel of M_E (E the first-order equality rows) has dimension 1, or not."""
+    if not isinstance(claim, bool):
+        raise _Fail(f"weights_unique must be true or false, not {echo(claim)}")
+    E = fo.get("equality_rows") if isinstance(fo, dict) else None
+    if not isinstance(E, list) or not E:
+        raise _Fail("weights_unique needs the first-order equality_rows")
+    E = sorted({_index(i, n, "first_order.equality_rows[...]") for i in E})
+    nullity = len(E) - _rank([[M[i][j] for i in E] for j in range(len(M[0]))], "rank M_E")
+    if claim != (nullity == 1):
+        raise _Fail(f"weights_unique is {str(claim).lower()}, but {{mu : mu^T M_E = 0}} has dimension {nullity}")
+    checked.append(f"weights_unique = {str(claim).lower()}: the left kernel of M_E has dimension {nullity}")
+
+
+def _inertia(obj, R, k, checked):
+    """Numbers of positive, zero and negative eigenvalues of the symmetric R, by Descartes' rule.
+
+    The characteristic polynomial of a real symmetric matrix has only real
+    roots, so the sign changes of its coefficients count the positive roots
+    exactly (and those of p(-x) the negative ones).
+    """
+    if not isinstance(obj, dict) or set(obj) != {"positive", "zero", "negative"} or \
+            any(type(v) is not int for v in obj.values()):
+        raise _Fail("inertia must be an object with integer 'positive', 'zero' and 'negative'")
+    x = sympy.Symbol("x")
+    coeffs = sympy.Poly(R.charpoly(x).as_expr(), x).all_coeffs() if k else [sympy.Integer(1)]
+    signs = [_sign(sympy.expand(c), "a coefficient of the characteristic polynomial") for c in coeffs]
+    zero = next((m for m, s in enumerate(reversed(signs)) if s != 0), 0)
+
+    def changes(seq):
+        seq = [s for s in seq if s != 0]
+        return sum(1 for a, b in zip(seq, seq[1:]) if a != b)
+
+    pos = changes(signs)
+    neg = changes([s * (-1) ** (len(signs) - 1 - m) for m, s in enumerate(signs)])
+    if (obj["positive"], obj["zero"], obj["negative"]) != (pos, zero, neg):
+        raise _Fail(f"inertia is {obj}, but the reduced form has {pos} positive, {zero} zero and {neg} negative "
+                    "eigenvalues")
+    checked.append(f"inertia of the reduced form: {pos} positive, {zero} zero, {neg} negative (Descartes)")
 
 
 def _escape(esc, phis, X, w0, rows, checked):
     if not isinstance(esc, dict):
         raise _Fail("not-form-closed at order 2 needs an 'escape' path")
+    _keys(esc, _ESCAPE_KEYS, "escape")
     g = len(X)
-    v = [_parse(str(x), {}, f"escape.direction[{j}]") for j, x in enumerate(_list(esc.get("direction"), "escape.direction", g))]
-    a = [_parse(str(x), {}, f"escape.acceleration[{j}]")
+    v = [_number(x, f"escape.direction[{j}]") for j, x in enumerate(_list(esc.get("direction"), "escape.direction", g))]
+    a = [_number(x, f"escape.acceleration[{j}]")
          for j, x in enumerate(_list(esc.get("acceleration"), "escape.acceleration", g))]
     if all(_zero(x, "direction") for x in v):
         raise _Fail("the escape direction is zero")
@@ -388,16 +592,26 @@ def _escape(esc, phis, X, w0, rows, checked):
         f = phi.xreplace(sub)
         if not isinstance(claim, dict):
             raise _Fail(f"escape.leading[{i}] is not an object")
+        _keys(claim, _LEADING_KEYS, f"escape.leading[{i}]")
         zero = claim.get("identically_zero", False)
         if not isinstance(zero, bool):
-            raise _Fail(f"escape.leading[{i}].identically_zero must be true or false, not {zero!r}")
+            raise _Fail(f"escape.leading[{i}].identically_zero must be true or false, not {echo(zero)}")
         if zero:
-            if not _cancels(f):
-                raise _Fail(f"{rows[i]}: phi along the path is not identically 0 by exact cancellation ({f})")
+            if claim.get("order") is not None:
+                raise _Fail(f"escape.leading[{i}]: an identically zero function has no leading order")
+            if "coefficient" in claim and not _equal(_number(claim["coefficient"], f"escape.leading[{i}].coefficient"),
+                                                   sympy.Integer(0), "coefficient"):
+                raise _Fail(f"escape.leading[{i}].coefficient must be 0 for an identically zero function")
+            if not _cancels(f):  # f is analytic near t = 0 (proved above), so 0 wherever defined is 0 there
+                raise _Fail(f"{rows[i]}: phi along the path is not identically 0 by exact cancellation "
+                            f"({_show((f))})")
             continue
         k = claim.get("order")
-        if not isinstance(k, int) or isinstance(k, bool) or k < 1:
+        if type(k) is not int or k < 1:
             raise _Fail(f"escape.leading[{i}].order must be a positive integer")
+        if k > MAX_TAYLOR_ORDER:
+            raise _Fail(f"escape.leading[{i}].order = {echo(k)} is beyond the verifier's limit "
+                        f"MAX_TAYLOR_ORDER = {MAX_TAYLOR_ORDER}")
         d, fact = f, 1
         for m in range(1, k + 1):
             d = sympy.diff(d, t)
@@ -405,14 +619,17 @@ def _escape(esc, phis, X, w0, rows, checked):
             c = d.xreplace({t: 0}) / fact
             s = _sign(c, f"{rows[i]}: Taylor coefficient {m}")
             if m < k and s != 0:
-                raise _Fail(f"{rows[i]}: Taylor coefficient {m} along the path is {c}, not 0")
+                raise _Fail(f"{rows[i]}: Taylor coefficient {m} along the path is {_show((c))}, not 0")
             if m == k and s <= 0:
-                raise _Fail(f"{rows[i]}: leading Taylor coefficient {m} is {c}, not positive")
+                raise _Fail(f"{rows[i]}: leading Taylor coefficient {m} is {_show((c))}, not positive")
+        if "coefficient" in claim and not _equal(c, _number(claim["coefficient"], f"escape.leading[{i}].coefficient"),
+                                                 "coefficient"):
+            raise _Fail(f"escape.leading[{i}].coefficient is not the Taylor coefficient {_show((c))}")
     checked.append("escape path: every phi_i(w(t)) has a positive leading Taylor coefficient or is identically 0")
 
 
 def _first(M, fo, checked):
-    from symclosure.verify.rational import check_report  # the core's independent first-order checkers
+    from symclosure.verify.rational import check_report  # the independent first-order checkers
 
     strings = [[sympy.sstr(x) for x in row] for row in M]
     if all(x.is_Rational for row in M for x in row):
@@ -426,6 +643,70 @@ def _first(M, fo, checked):
     checked.append(f"first-order certificate ({fo.get('verdict')}) verified on M recomputed from the functions")
 
 
+def _same_system(given, names, rows, phis, w0, syms):
+    """The report's functions and w0 equal those of the given system (exactly, not as text)."""
+    if not isinstance(given, dict):
+        raise _Fail("the given system is not an object")
+    if list(given.get("variables") or []) != list(names):
+        raise _Fail("the report's system.variables differs from the given system")
+    cons = given.get("constraints") or []
+    if [c.get("name") for c in cons] != list(rows):
+        raise _Fail("the report's system.constraints differs from the given system (names)")
+    at = given.get("at") or []
+    if len(at) != len(w0):
+        raise _Fail("the report's system.at differs from the given system")
+    for j, (x, y) in enumerate(zip(at, w0)):
+        if not _equal(_number(x, f"given at[{j}]"), y, f"system.at[{j}]"):
+            raise _Fail(f"the report's system.at differs from the given system (at {names[j]})")
+    point = dict(zip(syms.values(), w0))
+    for i, (c, phi) in enumerate(zip(cons, phis)):
+        other = _parse(c.get("phi"), syms, f"given constraint {rows[i]}")
+        _defined(other, point, f"given constraint {rows[i]}")
+        if not _equal(other, phi, f"constraint {rows[i]}"):
+            raise _Fail(f"the report's system.constraints differs from the given system (constraint {rows[i]})")
+
+
+def system_functions(system, at=None) -> dict:
+    """The ``{"variables", "constraints", "at"}`` of a :class:`~symclosure.verify.inputs.SystemFile`, by the verifier.
+
+    ``at`` (texts, or None for the file's ``[at]``) is the configuration;
+    definitions are substituted, and a ``relative`` constraint becomes
+    ``f - f(w0)``. Raises ValueError naming the file and the key.
+
+    >>> from symclosure.verify.inputs import SystemFile
+    >>> s = SystemFile(("x",), ("c",), ("l - 1",), (True,), (("l", "sqrt(1 + x**2)"),), ("0",), "f.toml")
+    >>> system_functions(s)["constraints"]
+    [{'name': 'c', 'phi': 'sqrt(x**2 + 1) - 1'}]
+    """
+    where = system.where
+    syms = {v: sympy.Symbol(v, real=True) for v in system.variables}
+    try:
+        scope = dict(syms)
+        defs = {}
+        for name, text in system.definitions:
+            if name in _FUNCS:
+                raise _Fail(f"{where}: definitions.{name}: a reserved name")
+            e = _parse(text, scope, f"{where}: definitions.{name}").xreplace(defs)
+            s = sympy.Symbol(name, real=True)
+            defs[s] = e
+            scope[name] = s
+        texts = system.at if at is None else at
+        w0 = [_number(x, f"{where}: at.{v}") for v, x in zip(system.variables, texts)]
+        point = dict(zip(syms.values(), w0))
+        out = []
+        for name, text, rel in zip(system.names, system.phis, system.relative):
+            e = _parse(text, scope, f"{where}: constraint {name}").xreplace(defs)
+            if e.free_symbols - set(syms.values()):
+                raise _Fail(f"{where}: constraint {name}: unknown names")
+            if rel:
+                _defined(e, point, f"{where}: constraint {name}")
+                e = e - e.xreplace(point)
+            out.append({"name": name, "phi": sympy.sstr(e)})
+    except _Fail as exc:
+        raise ValueError(str(exc)) from None
+    return {"variables": list(system.variables), "constraints": out, "at": [sympy.sstr(x) for x in w0]}
+
+
 def check_second_order_report(report: dict, system_text=None, *, first_order: bool = True) -> SecondOrderCheck:
     """Re-verify a report of :func:`symclosure.order2.second_order.certify_second_order` (its ``to_json()``).
 
@@ -434,8 +715,9 @@ def check_second_order_report(report: dict, system_text=None, *, first_order: bo
     report : dict
         The JSON report (exact numbers as strings).
     system_text : dict, optional
-        The ``to_json()`` of the constraint system the report should be about
-        (e.g. re-read from its file); the functions and w0 must match.
+        The ``{"variables", "constraints", "at"}`` of the constraint system the
+        report should be about (e.g. :func:`system_functions` of its file): the
+        report's functions and w0 must equal them exactly.
     first_order : bool
         Also re-verify the first-order certificate (default).
     """
@@ -445,17 +727,15 @@ def check_second_order_report(report: dict, system_text=None, *, first_order: bo
             got = report.get("system") if isinstance(report, dict) else None
             if not isinstance(got, dict):
                 raise _Fail("the report's 'system' is missing or not an object")
-            for key in ("variables", "constraints", "at"):
-                if got.get(key) != system_text.get(key):
-                    raise _Fail(f"the report's system.{key} differs from the given system")
-            checked.append("the report is about the given constraint system")
-        _check(report, first_order, checked)
+            if not isinstance(system_text, dict) or got.get("variables") != system_text.get("variables"):
+                raise _Fail("the report's system.variables differs from the given system")
+        _check(report, first_order, checked, system_text)
     except _Fail as exc:
         return SecondOrderCheck(False, (str(exc),), tuple(checked))
     except RecursionError:
         return SecondOrderCheck(False, ("the report holds an expression too deeply nested to check",), tuple(checked))
     except Exception as exc:  # noqa: BLE001 - a malformed report fails its check, never a traceback
         stage = checked[-1] if checked else "the start"
-        return SecondOrderCheck(False, (f"malformed report: {type(exc).__name__}: {exc} (after {stage})",),
+        return SecondOrderCheck(False, (f"malformed report: {type(exc).__name__}: {echo(str(exc))} (after {stage})",),
                                 tuple(checked))
     return SecondOrderCheck(True, (), tuple(checked))
