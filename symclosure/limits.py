@@ -7,7 +7,21 @@ limits (:mod:`symclosure.verify`), by design.
 
 from fractions import Fraction
 
-__all__ = ["MAX_COLUMNS", "MAX_INPUT_BYTES", "MAX_ROWS", "PLOT_STEP", "SERIES_ORDER"]
+__all__ = [
+    "MAX_ALGEBRAIC_DEGREE",
+    "MAX_COLUMNS",
+    "MAX_DIGITS",
+    "MAX_ENTRY_CHARS",
+    "MAX_EXPONENT",
+    "MAX_INPUT_BYTES",
+    "MAX_NESTING",
+    "MAX_OPERATORS",
+    "MAX_ROWS",
+    "MAX_SERIES_ORDER",
+    "MAX_STEP_DIGITS",
+    "PLOT_STEP",
+    "SERIES_ORDER",
+]
 
 #: Default Taylor order of the escape paths tried at order 2 (``--series-order``).
 SERIES_ORDER = 4
@@ -23,3 +37,36 @@ MAX_INPUT_BYTES = 10_000_000
 #: inputs whose exact certificates could not be built in reasonable time and memory.
 MAX_COLUMNS = 1_000
 MAX_ROWS = 5_000
+
+# -- exact numbers (symclosure.exact.parse, symclosure.exact.sign) ------------------------
+
+#: Longest text of one exact entry or expression (a matrix entry, a weight, a constraint phi), in characters.
+MAX_ENTRY_CHARS = 10_000
+
+#: Deepest nesting in one expression: parentheses, and runs of signs such as ``--1``.
+MAX_NESTING = 100
+
+#: Most operators (``+ - * / ** ^``) in one expression.
+MAX_OPERATORS = 1_000
+
+#: Most decimal digits of an integer in an entry: written out, as the numerator or denominator of
+#: a decimal (``1e-30`` has 31), or produced by an integer power such as ``10**500``.
+#: Python itself refuses more than 4,300 digits; exact roots of larger integers take minutes.
+MAX_DIGITS = 1_000
+
+#: Largest exponent in a decimal (``1e-3``) or in a power (``x**12``); a larger one is refused
+#: before anything expands it.
+MAX_EXPONENT = 10_000
+
+#: Largest degree bound of an algebraic number whose minimal polynomial is computed by the sign
+#: oracle; ``cos(2*pi/n)`` has degree up to n/2, ``sqrt`` doubles it. Above it, only Arb balls and
+#: exact cancellation decide, else the sign is undecidable (never a guess).
+MAX_ALGEBRAIC_DEGREE = 200
+
+# -- order 2 (symclosure.order2) -----------------------------------------------------------
+
+#: Highest Taylor order of the escape paths at order 2 (``--series-order``).
+MAX_SERIES_ORDER = 32
+
+#: Most digits of the numerator or denominator of the neighbour-study step (``--step``).
+MAX_STEP_DIGITS = 30

@@ -19,25 +19,23 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import math
 import numbers as _numbers
 import re
+import sys
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
-from tokenize import TokenError
+from functools import lru_cache
 
-import sympy
-from sympy.parsing.sympy_parser import (
-    auto_number,
-    convert_xor,
-    parse_expr,
-    rationalize,
-)
-
-from symclosure.errors import FloatInputError, InputError, ShapeError, UnsupportedEntryError
+from symclosure import limits
+from symclosure.errors import FloatInputError, InputError, LimitError, ShapeError, UnsupportedEntryError
 
 __all__ = [
+    "ALLOWED_NAMES",
     "ExactMatrix",
+    "clip",
     "exact_matrix",
+    "exact_value",
     "irrational_entries",
     "is_rational_matrix",
     "parse_exact",
@@ -77,42 +75,142 @@ def irrational_entries():
 # A decimal literal (optionally with exponent) or a quotient of two integers.
 _DECIMAL = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")
 _QUOTIENT = re.compile(r"([+-]?\d+)\s*/\s*([+-]?\d+)")
-# Exponents beyond this are refused rather than expanded into huge integers.
-MAX_EXPONENT = 10_000
+#: Exponents beyond this are refused rather than expanded (:data:`symclosure.limits.MAX_EXPONENT`).
+MAX_EXPONENT = limits.MAX_EXPONENT
+_LOG10_2 = math.log10(2)
 
-#: Names allowed in sympy expressions; nothing else is ever evaluated.
-ALLOWED_NAMES = {
-    "pi": sympy.pi,
-    "E": sympy.E,
-    "sqrt": sympy.sqrt,
-    "cbrt": sympy.cbrt,
-    "root": sympy.root,
-    "sin": sympy.sin,
-    "cos": sympy.cos,
-    "tan": sympy.tan,
-    "cot": sympy.cot,
-    "asin": sympy.asin,
-    "acos": sympy.acos,
-    "atan": sympy.atan,
-    "atan2": sympy.atan2,
-    "exp": sympy.exp,
-    "log": sympy.log,
-    "Rational": sympy.Rational,
-    "Integer": sympy.Integer,
-    "Float": sympy.Float,  # needed by auto_number; rationalize removes every Float
-}
+
+def clip(text, width: int = 80) -> str:
+    """``repr(text)``, cut to about ``width`` characters with "..." (messages never echo a huge entry).
+
+    >>> clip("1" * 200)
+    "'11111111111111111111111111111111111111111111111111111111111111111111111111111...' (200 characters)"
+    """
+    text = str(text)
+    if len(text) <= width:
+        return repr(text)
+    return repr(text[: width - 3] + "...") + f" ({len(text):,} characters)"
+
+
+def _sympy():
+    """sympy, imported on first need (plain rationals never load it)."""
+    import sympy
+
+    return sympy
+
+
+def _is_sympy(value) -> bool:
+    sp = sys.modules.get("sympy")  # not loaded: value cannot be a sympy object
+    return sp is not None and isinstance(value, sp.Basic)
+
+
+@lru_cache(maxsize=1)
+def _allowed_names() -> dict:
+    sympy = _sympy()
+    return {
+        "pi": sympy.pi,
+        "E": sympy.E,
+        "sqrt": sympy.sqrt,
+        "cbrt": sympy.cbrt,
+        "root": sympy.root,
+        "sin": sympy.sin,
+        "cos": sympy.cos,
+        "tan": sympy.tan,
+        "cot": sympy.cot,
+        "asin": sympy.asin,
+        "acos": sympy.acos,
+        "atan": sympy.atan,
+        "atan2": sympy.atan2,
+        "exp": sympy.exp,
+        "log": sympy.log,
+        "Rational": sympy.Rational,
+        "Integer": sympy.Integer,
+        "Float": sympy.Float,  # needed by auto_number; rationalize removes every Float
+    }
+
+
+def __getattr__(name):  # PEP 562: ALLOWED_NAMES loads sympy only when asked for
+    if name == "ALLOWED_NAMES":
+        return dict(_allowed_names())
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 _ALLOWED_CHARS = re.compile(r"[0-9A-Za-z_+\-*/^().,\s]*")
+_INTEGER_RUN = re.compile(r"\d+")
+_OPERATOR = re.compile(r"\*\*|[-+*/^]")
 
 
 def _at(where: str) -> str:
     return f"{where}: " if where else ""
 
 
-def parse_expression(text: str, where: str = "", symbols: dict | None = None) -> sympy.Expr:
+def _limit(where: str, text: str, what: str, name: str) -> LimitError:
+    value = getattr(limits, name)
+    return LimitError(f"{_at(where)}{clip(text)} {what} (limit symclosure.limits.{name} = {value:,})")
+
+
+def _check_size(text: str, where: str) -> None:
+    """Refuse, before parsing, text whose parse or value would be huge (limits.py names each bound)."""
+    if len(text) > limits.MAX_ENTRY_CHARS:
+        raise _limit(where, text, f"is {len(text):,} characters long", "MAX_ENTRY_CHARS")
+    longest = max((len(m) for m in _INTEGER_RUN.findall(text)), default=0)
+    if longest > limits.MAX_DIGITS:
+        raise _limit(where, text, f"has an integer of {longest:,} digits", "MAX_DIGITS")
+    depth = deepest = run = 0
+    for ch in text:
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+        if ch in "+-":
+            run += 1
+        elif not ch.isspace():
+            run = 0
+        deepest = max(deepest, depth, run)
+    if deepest > limits.MAX_NESTING:
+        raise _limit(where, text, f"is nested {deepest:,} deep (parentheses or signs)", "MAX_NESTING")
+    operators = len(_OPERATOR.findall(text))
+    if operators > limits.MAX_OPERATORS:
+        raise _limit(where, text, f"has {operators:,} operators", "MAX_OPERATORS")
+
+
+def _digits(n: int) -> int:
+    return int(abs(n).bit_length() * _LOG10_2) + 1
+
+
+def _check_power(node, text: str, where: str) -> None:
+    """A power whose exponent or result is too large is refused before it is evaluated."""
+    sympy = _sympy()
+    size = sympy.N(abs(node.exp), 5)
+    if not size.is_number or size.is_real is False:
+        return
+    if size > MAX_EXPONENT:
+        raise LimitError(f"{_at(where)}{clip(text)} raises to a power beyond {MAX_EXPONENT} "
+                         "(limit symclosure.limits.MAX_EXPONENT)")
+    if node.base.is_number and node.exp.is_number:
+        base = sympy.N(abs(node.base), 5)
+        if base.is_real and base > 0:
+            digits = float(size) * abs(float(sympy.log(base, 10)))
+            if digits > limits.MAX_DIGITS:
+                raise LimitError(f"{_at(where)}{clip(text)} raises to a power beyond the digit limit: about "
+                                 f"{int(digits):,} digits (limit symclosure.limits.MAX_DIGITS = {limits.MAX_DIGITS:,})")
+
+
+def _check_result(expr, text: str, where: str) -> None:
+    sympy = _sympy()
+    for r in expr.atoms(sympy.Rational):
+        if max(_digits(int(r.p)), _digits(int(r.q))) > limits.MAX_DIGITS + 1:
+            raise _limit(where, text, "evaluates to a number with too many digits", "MAX_DIGITS")
+
+
+def parse_expression(text: str, where: str = "", symbols: dict | None = None):
     """Parse ``text`` as an exact sympy expression, allowing only known names.
 
-    Decimal literals become exact rationals; ``^`` means power.
+    Decimal literals become exact rationals; ``^`` means power. Text over one
+    of the limits of :mod:`symclosure.limits` (length, nesting, operators,
+    digits, exponents) is refused with a :class:`~symclosure.errors.LimitError`
+    (or :class:`~symclosure.errors.InputError`) that names the limit.
 
     Parameters
     ----------
@@ -129,22 +227,39 @@ def parse_expression(text: str, where: str = "", symbols: dict | None = None) ->
     Traceback (most recent call last):
       ...
     symclosure.errors.InputError: "__import__('os')" is not an exact number: ...
+    >>> parse_expression("-" * 2000 + "1", "w")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.LimitError: w: '-----...' (2,001 characters) is nested 2,000 deep (parentheses or signs) (limit symclosure.limits.MAX_NESTING = 100)
     """
-    allowed = dict(ALLOWED_NAMES)
-    if symbols:
-        allowed.update(symbols)
+    if not isinstance(text, str):
+        raise InputError(f"{_at(where)}expected an expression as text, got {type(text).__name__}")
+    if not text.strip():
+        raise InputError(f"{_at(where)}empty expression; expected an exact number or expression such as 'x_2 - u_x - 1'")
+    _check_size(text, where)
     if not _ALLOWED_CHARS.fullmatch(text) or "__" in text:
         raise InputError(
-            f"{_at(where)}{text!r} is not an exact number: expected an integer, a fraction such as "
+            f"{_at(where)}{clip(text)} is not an exact number: expected an integer, a fraction such as "
             f"'-7/2', a decimal such as '0.125', or an expression such as 'sqrt(3)/2'"
         )
+    sympy = _sympy()
+    from tokenize import TokenError
+
+    from sympy.parsing.sympy_parser import auto_number, convert_xor, parse_expr, rationalize
+
+    allowed = dict(_allowed_names())
+    if symbols:
+        allowed.update(symbols)
     for name in _IDENTIFIER.findall(re.sub(r"\d+(?:\.\d*)?[eE][+-]?\d+", "0", text)):
         if name not in allowed:
             known = ", ".join(sorted(k for k in allowed if k not in {"Float", "Integer", "Rational"}))
-            raise InputError(f"{_at(where)}unknown name {name!r} in {text!r}; known names: {known}")
+            raise InputError(f"{_at(where)}unknown name {name!r} in {clip(text)}; known names: {known}")
     for exponent in re.findall(r"(?:\d+(?:\.\d*)?|\.\d+)[eE]([+-]?\d+)", text):
         if abs(int(exponent)) > MAX_EXPONENT:
-            raise InputError(f"{_at(where)}{text!r} has an exponent beyond {MAX_EXPONENT}; write it another way")
+            raise InputError(f"{_at(where)}{clip(text)} has an exponent beyond {MAX_EXPONENT}; write it another way "
+                             "(limit symclosure.limits.MAX_EXPONENT)")
+        if abs(int(exponent)) > limits.MAX_DIGITS:
+            raise _limit(where, text, f"has a decimal exponent of {abs(int(exponent)):,}", "MAX_DIGITS")
     kwargs = dict(local_dict=allowed, global_dict={"__builtins__": {}},
                   transformations=(auto_number, convert_xor, rationalize))
     try:
@@ -153,23 +268,26 @@ def parse_expression(text: str, where: str = "", symbols: dict | None = None) ->
         unevaluated = dict(kwargs, global_dict={"__builtins__": {}, "Add": sympy.Add, "Mul": sympy.Mul, "Pow": sympy.Pow})
         for node in sympy.preorder_traversal(parse_expr(text, evaluate=False, **unevaluated)):
             if isinstance(node, sympy.Pow) and node.exp.is_number:
-                size = sympy.N(abs(node.exp), 5)
-                if size.is_number and size > MAX_EXPONENT:
-                    raise InputError(f"{_at(where)}{text!r} raises to a power beyond {MAX_EXPONENT}")
+                _check_power(node, text, where)
         expr = parse_expr(text, evaluate=True, **kwargs)
     except InputError:
         raise
-    except (SyntaxError, TypeError, ValueError, ZeroDivisionError, AttributeError, TokenError) as exc:
-        raise InputError(f"{_at(where)}cannot read {text!r} as an exact number ({exc})") from None
+    except (RecursionError, MemoryError):
+        raise _limit(where, text, "is too deeply nested to read", "MAX_NESTING") from None
+    except (SyntaxError, TypeError, ValueError, ZeroDivisionError, AttributeError, IndexError, TokenError) as exc:
+        raise InputError(f"{_at(where)}cannot read {clip(text)} as an exact number ({clip(exc, 120)[1:-1]})") from None
     if not isinstance(expr, sympy.Expr):
-        raise InputError(f"{_at(where)}{text!r} is not a number")
+        raise InputError(f"{_at(where)}{clip(text)} is not a number")
+    _check_result(expr, text, where)
     return expr
 
 
-def _from_sympy(expr: sympy.Expr, text: str | None, where: str) -> Fraction:
+def _from_sympy(expr, text: str | None, where: str):
     # text None: a sympy value given directly; it is printed only for a message (printing is slow)
+    sympy = _sympy()
+
     def shown() -> str:
-        return repr(text if text is not None else sympy.sstr(expr, order="none"))
+        return clip(text if text is not None else sympy.sstr(expr, order="none"))
 
     if expr.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan):
         raise InputError(f"{_at(where)}{shown()} is not finite")
@@ -197,16 +315,28 @@ def _from_sympy(expr: sympy.Expr, text: str | None, where: str) -> Fraction:
 
 def _from_decimal(d: Decimal, text: str, where: str) -> Fraction:
     if not d.is_finite():
-        raise InputError(f"{_at(where)}{text!r} is not finite; expected an exact finite number")
-    if abs(d.as_tuple().exponent) > MAX_EXPONENT or d.adjusted() > MAX_EXPONENT:
-        raise InputError(
-            f"{_at(where)}{text!r} has an exponent beyond {MAX_EXPONENT}; write it as an integer or fraction"
-        )
+        raise InputError(f"{_at(where)}{clip(text)} is not finite; expected an exact finite number")
+    exponent = d.as_tuple().exponent
+    if abs(exponent) > MAX_EXPONENT or d.adjusted() > MAX_EXPONENT:
+        raise InputError(f"{_at(where)}{clip(text)} has an exponent beyond {MAX_EXPONENT}; write it as an integer "
+                         "or fraction (limit symclosure.limits.MAX_EXPONENT)")
+    digits = len(d.as_tuple().digits) + abs(exponent)
+    if digits > limits.MAX_DIGITS:
+        raise _limit(where, text, f"has about {digits:,} digits as a fraction", "MAX_DIGITS")
     return Fraction(d)
+
+
+def _integer_text(text: str, where: str) -> int:
+    if len(text.lstrip("+-")) > limits.MAX_DIGITS:
+        raise _limit(where, text, f"has {len(text.lstrip('+-')):,} digits", "MAX_DIGITS")
+    return int(text)
 
 
 def parse_exact(value, where: str = "") -> Fraction:
     """Read one exact rational entry.
+
+    Integers, fractions and decimals are read without loading sympy; only an
+    entry that needs it (``"sqrt(3)/2"``, a sympy object) does.
 
     Parameters
     ----------
@@ -239,7 +369,8 @@ def parse_exact(value, where: str = "") -> Fraction:
         raise FloatInputError(f"{_at(where)}got the float {value!r}; floats are not exact.{hint}")
     if isinstance(value, Decimal):
         return _from_decimal(value, str(value), where)
-    if isinstance(value, sympy.Basic):
+    if _is_sympy(value):
+        sympy = _sympy()
         if isinstance(value, sympy.Float):
             raise FloatInputError(f"{_at(where)}got the sympy Float {value}; floats are not exact, use sympy.Rational instead")
         return _from_sympy(value, None, where)
@@ -247,25 +378,30 @@ def parse_exact(value, where: str = "") -> Fraction:
         text = value.strip()
         if not text:
             raise InputError(f"{_at(where)}empty entry; expected an exact number")
+        if len(text) > limits.MAX_ENTRY_CHARS:
+            raise _limit(where, text, f"is {len(text):,} characters long", "MAX_ENTRY_CHARS")
         if _DECIMAL.fullmatch(text):
+            if "." not in text and "e" not in text.lower():
+                return Fraction(_integer_text(text, where))
             try:
                 return _from_decimal(Decimal(text), text, where)
             except InvalidOperation:  # pragma: no cover - the regex admits only valid decimals
-                raise InputError(f"{_at(where)}cannot read {text!r} as a decimal") from None
+                raise InputError(f"{_at(where)}cannot read {clip(text)} as a decimal") from None
         m = _QUOTIENT.fullmatch(text)
         if m:
-            if int(m.group(2)) == 0:
-                raise InputError(f"{_at(where)}{text!r} divides by zero")
-            return Fraction(int(m.group(1)), int(m.group(2)))
+            num, den = _integer_text(m.group(1), where), _integer_text(m.group(2), where)
+            if den == 0:
+                raise InputError(f"{_at(where)}{clip(text)} divides by zero")
+            return Fraction(num, den)
         if text.lower().lstrip("+-") in {"nan", "inf", "infinity"}:
-            raise InputError(f"{_at(where)}{text!r} is not finite; expected an exact finite number")
+            raise InputError(f"{_at(where)}{clip(text)} is not finite; expected an exact finite number")
         return _from_sympy(parse_expression(text, where), text, where)
     raise InputError(
-        f"{_at(where)}got {value!r} of type {type(value).__name__}; expected an int, a Fraction or an exact string"
+        f"{_at(where)}got {clip(value)} of type {type(value).__name__}; expected an int, a Fraction or an exact string"
     )
 
 
-def parse_real(value, where: str = "") -> Fraction | sympy.Expr:
+def parse_real(value, where: str = ""):
     """Read one exact real entry: a Fraction if rational, else a sympy expression.
 
     >>> parse_real("-7/2"), parse_real("cos(pi/6)"), parse_real("sin(154*pi/180)")
@@ -277,6 +413,58 @@ def parse_real(value, where: str = "") -> Fraction | sympy.Expr:
     """
     with irrational_entries():
         return parse_exact(value, where)
+
+
+def exact_value(value, where: str = "", *, symbols=None, symbolic: bool = False):
+    """THE reader of one exact value as a sympy expression (Rational, algebraic or transcendental, never a Float).
+
+    Every exact-value reader of symclosure (``order2.constraints.exact_value``,
+    ``model.fourbar.exact_value``, ``model.quantities.exact_expr``, the sign
+    oracle) is this function. Without free symbols the value must be a finite
+    real number (:func:`parse_real`); with ``symbolic=True`` (or ``symbols``, the
+    names a text may use) an expression in symbols is accepted, still without
+    floats, infinities or ``nan``.
+
+    >>> exact_value("0.1"), exact_value("sqrt(3)/2"), exact_value(Fraction(-7, 2))
+    (1/10, sqrt(3)/2, -7/2)
+    >>> exact_value(0.5, "at.x")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.FloatInputError: at.x: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
+    """
+    if isinstance(value, str) and symbols:
+        text = value.strip()
+        if not text:
+            raise InputError(f"{_at(where)}empty text; expected an exact number or expression")
+        expr = parse_expression(text, where, dict(symbols))
+        return _checked(expr, text, where, True)
+    if _is_sympy(value):
+        sympy = _sympy()
+        if not isinstance(value, sympy.Expr):
+            raise InputError(f"{_at(where)}{clip(value)} is not a number or an expression")
+        if value.has(sympy.Float):
+            raise FloatInputError(f"{_at(where)}{clip(value)} contains a sympy Float; use sympy.Rational instead")
+        if value.is_Rational:
+            return value
+        return _checked(value, None, where, symbolic or bool(symbols))
+    x = parse_real(value, where)
+    if isinstance(x, Fraction):
+        sympy = _sympy()
+        return sympy.Integer(x.numerator) if x.denominator == 1 else sympy.Rational(x.numerator, x.denominator)
+    return x
+
+
+def _checked(expr, text, where: str, symbolic: bool):
+    sympy = _sympy()
+    if expr.free_symbols:
+        if not symbolic:
+            return _from_sympy(expr, text, where)  # raises: free symbols where a number is expected
+        if expr.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan):
+            raise InputError(f"{_at(where)}{clip(text if text is not None else expr)} is not finite")
+        return expr
+    with irrational_entries():
+        x = _from_sympy(expr, text, where)
+    return sympy.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
 
 
 def is_rational_matrix(M) -> bool:
@@ -307,7 +495,8 @@ def exact_matrix(M, where: str = "", *, irrational: bool = False) -> ExactMatrix
         with irrational_entries():
             return exact_matrix(M, where)
     prefix = _at(where)
-    if isinstance(M, sympy.MatrixBase):
+    sp = sys.modules.get("sympy")  # not loaded: M cannot be a sympy Matrix
+    if sp is not None and isinstance(M, sp.MatrixBase):
         rows = M.tolist()
     elif hasattr(M, "tolist") and hasattr(M, "ndim"):
         if M.dtype.kind in "fc":

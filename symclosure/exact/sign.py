@@ -6,7 +6,8 @@ neighbour configuration). The sign is *proved*:
 
 1. a rational number is compared exactly;
 2. otherwise a ball (Arb, :func:`symclosure.exact.interval.enclose`) that excludes
-   zero proves the sign;
+   zero proves the sign; else the number is rewritten by :func:`tidy` (exact
+   identities only) before the zero tests;
 3. a ball that contains zero is decided by an exact zero test: an algebraic
    number is 0 exactly when its minimal polynomial is ``z``; any number is 0
    when it cancels exactly (:func:`vanishes_identically`);
@@ -16,7 +17,16 @@ neighbour configuration). The sign is *proved*:
 A transcendental number whose balls keep containing zero up to
 :data:`symclosure.exact.interval.MAX_PRECISION` bits and that does not cancel
 exactly raises :class:`SignUndecidable`: never a guess. ``sympy.simplify``
-(a heuristic rewrite) is never used to claim a zero.
+(a heuristic rewrite) is never used, neither to claim a zero nor to tidy a value.
+
+The minimal polynomial (step 3) is computed only when a degree bound read from
+the expression's tree is at most :data:`symclosure.limits.MAX_ALGEBRAIC_DEGREE`
+(``cos(2*pi/n)`` has degree up to n/2: a 59-digit n would never finish); above
+it, balls and exact cancellation still decide, else :class:`SignUndecidable`
+names the limit.
+
+This module also holds THE exact tidying of symclosure, :func:`tidy`
+(value-preserving rewrites only), used by the models and by order 2.
 
 >>> sign("sqrt(2) - 1"), sign("sqrt(3)/2 - cos(pi/6)"), sign("1 - sqrt(2)")
 (1, 0, -1)
@@ -27,30 +37,68 @@ exactly raises :class:`SignUndecidable`: never a guess. ``sympy.simplify``
 from __future__ import annotations
 
 from fractions import Fraction
+from math import lcm
 
 import sympy
 from sympy.polys.polyerrors import NotAlgebraic, PolynomialError
 
+from symclosure import limits
+from symclosure.errors import FloatInputError, SignUndecidable, UnsupportedEntryError
 from symclosure.exact import interval
-from symclosure.errors import SignUndecidable, UnsupportedEntryError
-from symclosure.exact.parse import parse_real
+from symclosure.exact.parse import clip, exact_value
 
-__all__ = ["SignUndecidable", "is_zero", "sign", "vanishes_identically"]
+__all__ = ["SignUndecidable", "degree_bound", "is_zero", "sign", "tidy", "vanishes_identically"]
 
 _Z = sympy.Symbol("z")
-
+_TRIG = (sympy.sin, sympy.cos, sympy.tan, sympy.cot)
+# Trigonometric arguments with an integer coefficient up to this are expanded by tidy
+# (cos(2*atan(1/3) + pi/2) = -3/5); larger multiples are left alone (no Chebyshev blow-up).
+_TRIG_MULTIPLE = 16
 
 
 def _as_expr(x, where: str) -> sympy.Expr:
-    if isinstance(x, (int, Fraction)) and not isinstance(x, bool):
-        return sympy.Rational(Fraction(x).numerator, Fraction(x).denominator)
-    if isinstance(x, str):
-        v = parse_real(x, where)
-        return sympy.Rational(v.numerator, v.denominator) if isinstance(v, Fraction) else v
-    e = sympy.sympify(x)
+    """An exact number (int, Fraction, text, sympy) as a sympy expression, by THE reader."""
+    if isinstance(x, Fraction):
+        return sympy.Rational(x.numerator, x.denominator)
+    return exact_value(x, where)
+
+
+def tidy(e) -> sympy.Expr:
+    """THE exact tidying of symclosure: a tidier form of an exact value, never a different value.
+
+    Only value-preserving rewrites, in this order: an expression in symbols is
+    brought to one cancelled fraction; a number has its trigonometric
+    functions of sums and small integer multiples expanded (so
+    ``cos(2*atan(1/3) + pi/2)`` becomes ``-3/5``), is expanded, and has its
+    radical denominators rationalised. No heuristic ``simplify``.
+
+    >>> tidy("cos(2*atan(1/3) + pi/2)"), tidy(sympy.sqrt(2) / (1 + sympy.sqrt(2)))
+    (-3/5, 2 - sqrt(2))
+    >>> x = sympy.Symbol("x"); tidy(1 / x + 1 / (x + 1))
+    (2*x + 1)/(x**2 + x)
+    """
+    if not isinstance(e, sympy.Basic):
+        e = _as_expr(e, "value")
+    if e.is_Rational:
+        return e
     if e.has(sympy.Float):
-        raise UnsupportedEntryError(f"{where}: {e} holds a float; only exact numbers have a proved sign")
+        raise FloatInputError(f"a float {clip(e)} reached an exact computation; give exact values")
+    if e.free_symbols:
+        return sympy.cancel(sympy.together(e))
+    if e.has(*_TRIG) and all(_small_multiple(f.args[0]) for f in e.atoms(*_TRIG)):
+        e = sympy.expand_trig(e)
+    e = sympy.expand(e)
+    if not e.has(sympy.Function):
+        e = sympy.radsimp(e)
     return e
+
+
+def _small_multiple(arg) -> bool:
+    for term in sympy.Add.make_args(arg):
+        c, _ = term.as_coeff_Mul()
+        if c.is_Integer and abs(int(c)) > _TRIG_MULTIPLE:
+            return False
+    return True
 
 
 def _ball_sign(e, prec: int) -> int | None:
@@ -67,8 +115,43 @@ def _ball_sign(e, prec: int) -> int | None:
     return None
 
 
-def _is_algebraic_zero(e) -> bool | None:
-    """True / False when the minimal polynomial decides; None when e is not algebraic."""
+def degree_bound(e) -> int | None:
+    """An upper bound on the algebraic degree of ``e`` read from its tree, or None (not provably algebraic).
+
+    Trigonometric functions of rational multiples of pi lie in a cyclotomic field
+    ``Q(zeta_N)`` (degree ``phi(N)``); each distinct root ``A**(p/q)`` at most
+    multiplies the degree by q.
+
+    >>> degree_bound(sympy.sqrt(2) + sympy.sqrt(3)), degree_bound(sympy.cos(2 * sympy.pi / 7)), degree_bound(sympy.sin(1))
+    (4, 12, None)
+    """
+    trig = e.atoms(*_TRIG)
+    N = 1
+    for f in trig:
+        q = interval.pi_multiple(f.args[0])
+        if q is None:
+            return None
+        N = lcm(N, 4 * q.denominator)
+        if N > limits.MAX_ALGEBRAIC_DEGREE ** 2:  # phi(N) >= sqrt(N / 2): far beyond any limit, no factoring
+            return N
+    bound = 1
+    for node in sympy.preorder_traversal(e.xreplace({f: sympy.Dummy() for f in trig})):
+        if node.is_Rational or node.is_Add or node.is_Mul or node is sympy.I or isinstance(node, sympy.Dummy):
+            continue
+        if node.is_Pow and node.exp.is_Integer:
+            continue
+        if node.is_Pow and node.exp.is_Rational:
+            bound *= int(node.exp.q)
+            continue
+        return None  # pi or E alone, exp, log, a non-integer power, ...
+    return (int(sympy.totient(N)) if N > 1 else 1) * bound
+
+
+def _is_algebraic_zero(e, where: str) -> bool | None:
+    """True / False when the minimal polynomial decides; None when e is not (provably, cheaply) algebraic."""
+    d = degree_bound(e)
+    if d is None or d > limits.MAX_ALGEBRAIC_DEGREE:
+        return None
     try:
         return sympy.minimal_polynomial(e, _Z) == _Z
     except (NotAlgebraic, NotImplementedError, PolynomialError):
@@ -150,7 +233,7 @@ def vanishes_identically(e) -> bool:
 
 
 def sign(x, where: str = "") -> int:
-    """The proved sign (-1, 0 or 1) of an exact real number.
+    """The proved sign (-1, 0 or 1) of an exact real number: THE sign oracle of symclosure.
 
     Parameters
     ----------
@@ -162,18 +245,24 @@ def sign(x, where: str = "") -> int:
     Raises
     ------
     SignUndecidable
-        For a transcendental number that cannot be shown nonzero or zero.
+        For a number that cannot be shown nonzero or zero (module docstring).
+
+    >>> sign("cos(1/7) - 99/100"), sign(sympy.cos(sympy.pi / 5) - (1 + sympy.sqrt(5)) / 4)
+    (-1, 0)
     """
-    e = _as_expr(x, where or str(x))
+    e = _as_expr(x, where)
     if e.free_symbols:
-        raise UnsupportedEntryError(f"{where or e}: has free symbols; expected a number")
+        raise UnsupportedEntryError(f"{where or clip(e)}: has free symbols; expected a number")
     if e.is_Rational:
         return int(e.p > 0) - int(e.p < 0)
     s = _ball_sign(e, interval.START_PRECISION)
     if s is not None:
         return s
-    zero = _is_algebraic_zero(e)
-    if zero is None:  # transcendental: only an exact cancellation proves zero
+    e = tidy(e)  # value-preserving rewrites: cos(2*atan(1/3)) becomes 4/5
+    if e.is_Rational:
+        return int(e.p > 0) - int(e.p < 0)
+    zero = _is_algebraic_zero(e, where)
+    if zero is None:  # transcendental (or beyond the degree limit): only an exact cancellation proves zero
         if vanishes_identically(e):
             return 0
     elif zero:
@@ -183,15 +272,21 @@ def sign(x, where: str = "") -> int:
         if s is not None:
             return s
     if zero is False:  # pragma: no cover - a nonzero algebraic number is separated from 0 long before
-        raise SignUndecidable(f"{where or e}: nonzero, but its sign needs more than {interval.MAX_PRECISION} bits")
+        raise SignUndecidable(f"{where or clip(e)}: nonzero, but its sign needs more than {interval.MAX_PRECISION} bits")
+    d = degree_bound(e)
+    why = ("transcendental" if d is None else
+           f"algebraic of degree up to {d:,}, over symclosure.limits.MAX_ALGEBRAIC_DEGREE = "
+           f"{limits.MAX_ALGEBRAIC_DEGREE}")
     raise SignUndecidable(
-        f"{where or e}: {e} is within 2^-{interval.MAX_PRECISION} of 0 and cannot be shown to be 0 "
-        "(transcendental); give the configuration where the functions take algebraic values"
+        f"{where or 'value'}: {clip(sympy.sstr(e))} is within 2^-{interval.MAX_PRECISION} of 0 and cannot be shown "
+        f"to be 0 ({why}); give the configuration where the functions take algebraic values"
     )
 
 
 def is_zero(x, where: str = "") -> bool:
-    """True when the exact number is 0 (proved).
+    """True when the exact number is proved 0, False when proved nonzero.
+
+    Never a guess: raises :class:`SignUndecidable` when neither can be proved.
 
     >>> is_zero("sqrt(2)**2 - 2"), is_zero("2**(1/3) - 1")
     (True, False)
