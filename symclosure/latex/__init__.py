@@ -7,7 +7,14 @@ printed equation, read from ``derivations/paper_comparisons.toml``). Regenerate 
 checked-in derivations with ``python -m symclosure.latex --regenerate``.
 """
 
-from symclosure.latex.document import DERIVATIONS, derivation_document, derive_command, regenerate, write_derivation
+from symclosure.latex.document import (
+    DERIVATIONS,
+    derivation_document,
+    derive_command,
+    paper_outcomes,
+    regenerate,
+    write_derivation,
+)
 from symclosure.latex.printer import TIME, SymclosureLatexPrinter, latex, velocity
 
 __all__ = [
@@ -17,6 +24,7 @@ __all__ = [
     "derivation_document",
     "derive_command",
     "latex",
+    "paper_outcomes",
     "regenerate",
     "velocity",
     "write_derivation",

@@ -45,6 +45,7 @@ __all__ = [
     "compare",
     "comparisons_for",
     "load_comparisons",
+    "outcomes",
     "printed_matrix",
     "row_factor",
     "same",
@@ -226,6 +227,9 @@ def _span(cone):
 # --------------------------------------------------------------------------- the comparisons
 
 
+_KEY = {True: "agrees", False: "disagrees", None: "undecided"}
+
+
 def _algebraic(vals: dict) -> bool:
     return all(sympy.sympify(v).is_algebraic for v in vals.values())
 
@@ -249,12 +253,12 @@ def _exact(comp, model, M, result):
         d = model.grasp.object.d if comp.symbol == "P" else M.cols
         derived = M[: printed.rows, :d]
     outcome = _matrices_same(derived, printed)
-    text = _say(comp, {True: "agrees", False: "disagrees", None: "undecided"}[outcome])
+    text = _say(comp, _KEY[outcome])
     if comp.free_line and result is not None and result.free_cone is not None:
         line = tuple(Fraction(int(c == comp.free_line)) for c in model.matrix.columns)
         if result.free_cone.lineality == (line,) and result.free_cone.rays == ():
             text += comp.text("free_line_text")
-    return text + comp.text("note")
+    return outcome, text + comp.text("note")
 
 
 def _same_cone(comp, model, M, result):
@@ -262,10 +266,10 @@ def _same_cone(comp, model, M, result):
 
     paper = certify(printed_matrix(comp))
     if result is None or result.free_cone is None:
-        return _say(comp, "undecided")
+        return None, _say(comp, "undecided")
     same_cone = (result.verdict == paper.verdict and _span(result.free_cone) == _span(paper.free_cone)
                  and result.free_cone.rays == paper.free_cone.rays == ())
-    return _say(comp, "agrees" if same_cone else "disagrees").replace("<verdict>", paper.verdict.value)
+    return same_cone, _say(comp, _KEY[same_cone]).replace("<verdict>", paper.verdict.value)
 
 
 def _named_angles(comp, at: dict, M):
@@ -281,11 +285,9 @@ def _named_angles(comp, at: dict, M):
     f, factor_ok = row_factor(M.row(last), printed.row(last))
     rest = _all(same(M[i, j], printed[i, j]) for i in range(last) for j in range(printed.cols))
     outcome = _all([rest, factor_ok])
-    if outcome is None:
-        return _say(comp, "undecided")
-    if outcome is False:
-        return _say(comp, "disagrees")
-    return _say(comp, "agrees") if same(f, 1) else _say(comp, "agrees_up_to_factor", f)
+    if outcome is not True:
+        return outcome, _say(comp, _KEY[outcome])
+    return True, (_say(comp, "agrees") if same(f, 1) else _say(comp, "agrees_up_to_factor", f))
 
 
 def _row_factor(comp, M):
@@ -296,43 +298,54 @@ def _row_factor(comp, M):
     f, factor_ok = row_factor(M.row(last), printed.row(last))
     rest = _all(same(M[i, j], printed[i, j]) for i in range(last) for j in range(printed.cols))
     outcome = _all([rest, factor_ok])
-    return outcome, _say(comp, {True: "agrees", False: "disagrees", None: "undecided"}[outcome], f)
+    return outcome, _say(comp, _KEY[outcome], f)
 
 
-def compare(model, M, vals: dict, result, definitions_at) -> tuple[list, list]:
-    """The printed forms ``[(latex, tag)]`` and remarks of ``model`` at the configuration ``vals``.
+def outcomes(model, M, vals: dict, result, definitions_at) -> list:
+    """``[(comparison, outcome, remark)]`` for ``model`` at the configuration ``vals``.
 
-    ``M`` is the derived matrix there, ``result`` its certification (None when
-    undecided) and ``definitions_at()`` the model's ``[definitions]`` at the
-    configuration (called only when a comparison needs them).
+    ``outcome`` is True (reproduced, as the comparison's ``how`` says), False
+    (not) or None (the exact test could not decide, or the configuration is
+    transcendental). ``M`` is the derived matrix there, ``result`` its
+    certification (None when undecided) and ``definitions_at()`` the model's
+    ``[definitions]`` at the configuration (called only when needed).
     """
     stem = Path(model.path).name if model.path else ""
-    forms: list = []
-    remarks: list = []
+    out: list = []
     algebraic = None
     for comp in comparisons_for(stem):
         if comp.at != "symbolic":
             algebraic = _algebraic(vals) if algebraic is None else algebraic
             if not algebraic:  # exact comparison needs algebraic values; say so, never guess
-                if not comp.optional:
-                    forms.append(_form(comp))
-                    remarks.append(_say(comp, "transcendental") or _say(comp, "undecided"))
+                out.append((comp, None, _say(comp, "transcendental") or _say(comp, "undecided")))
                 continue
         if comp.how == "exact":
-            forms.append(_form(comp))
-            remarks.append(_exact(comp, model, M, result))
+            outcome, text = _exact(comp, model, M, result)
         elif comp.how == "same-cone":
-            forms.append(_form(comp))
-            remarks.append(_same_cone(comp, model, M, result))
+            outcome, text = _same_cone(comp, model, M, result)
         elif comp.how == "named-angles":
-            forms.append(_form(comp))
             try:
-                remarks.append(_named_angles(comp, definitions_at(), M))
+                outcome, text = _named_angles(comp, definitions_at(), M)
             except InputError:  # the model lacks a definition the angles need
-                remarks.append(_say(comp, "undecided"))
+                outcome, text = None, _say(comp, "undecided")
         else:
             outcome, text = _row_factor(comp, M)
-            if outcome is True or not comp.optional or outcome is None:
-                forms.append(_form(comp))
-                remarks.append(text)
+        out.append((comp, outcome, text))
+    return out
+
+
+def compare(model, M, vals: dict, result, definitions_at) -> tuple[list, list]:
+    """The printed forms ``[(latex, tag)]`` and remarks of ``model`` (see :func:`outcomes`).
+
+    An ``optional`` comparison is shown only when it agrees or cannot be decided.
+    """
+    forms: list = []
+    remarks: list = []
+    for comp, outcome, text in outcomes(model, M, vals, result, definitions_at):
+        if comp.optional and outcome is False:
+            continue
+        if comp.optional and outcome is None and not _algebraic(vals):
+            continue
+        forms.append(_form(comp))
+        remarks.append(text)
     return forms, remarks

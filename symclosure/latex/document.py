@@ -36,6 +36,7 @@ from symclosure.latex.printer import latex, velocity
 __all__ = [
     "DERIVATIONS",
     "derivation_document",
+    "paper_outcomes",
     "derive_command",
     "main",
     "regenerate",
@@ -697,6 +698,29 @@ def derivation_document(model, configuration=None, fragment: bool = False) -> st
     if not fragment:
         doc.parts.append("\\end{document}")
     return "\n\n".join(doc.parts) + "\n"
+
+
+def paper_outcomes(model, configuration=None) -> list:
+    """The paper comparisons of a model at a configuration: ``[(comparison, outcome, remark)]``.
+
+    ``outcome`` is True, False or None (could not be decided); see
+    :func:`symclosure.latex.comparisons.outcomes`.
+    """
+    from symclosure.core.certificate import Undecided
+    from symclosure.core.dispatch import certify
+
+    model = _load(model)
+    configuration = model.configuration_with(dict(configuration or {}))
+    vals = _configuration_values(model, configuration)
+    M = _matrix_at(model, configuration)
+    gm = model.matrix
+    try:
+        result = certify(M, columns=list(gm.columns), rows=list(gm.rows))
+    except UnsupportedEntryError:
+        result = None
+    if isinstance(result, Undecided):
+        result = None
+    return comparisons.outcomes(model, M, vals, result, lambda: _definitions_at(model, vals))
 
 
 def write_derivation(path, model, configuration=None, fragment: bool = False) -> Path:
