@@ -8,7 +8,8 @@
 
 Exit status: 0 whatever the verdict, 1 when a saved certificate fails its
 check, 2 for bad input (a one-line message, never a traceback), 70 for an
-internal error. Building the parser imports no solver: each subcommand
+internal error, 74 when the output cannot be written, 130 on Ctrl-C, 141 when
+the reader of the output goes away (SIGPIPE), 143 on SIGTERM. Building the parser imports no solver: each subcommand
 imports what it needs when it runs.
 """
 
@@ -72,16 +73,26 @@ def main(argv=None) -> int:
                     signal.SIGTERM: signal.signal(signal.SIGTERM, terminate)}
     try:
         args = build_parser().parse_args(argv)
-        return args.run(args)
+        status = args.run(args)
+        sys.stdout.flush()  # a full disk or closed pipe is reported here, not at interpreter exit
+        return status
     except CertificateError as exc:
         print(f"symclosure: INTERNAL ERROR: {exc}", file=sys.stderr)
         return 70
     except SymclosureError as exc:
         print(f"symclosure: error: {exc}", file=sys.stderr)
         return 2
-    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly
+    except BrokenPipeError:  # output piped into e.g. `head`: stop quietly, as a process killed by SIGPIPE
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 1
+        return 128 + signal.SIGPIPE
+    except ArithmeticError as exc:  # both exact solvers failed their checks: a bug, never a verdict
+        print(f"symclosure: INTERNAL ERROR: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return 70
+    except OSError as exc:  # the system refused a write (e.g. a full disk: /dev/full)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        where = exc.filename or "the output"
+        print(f"symclosure: error: cannot write {where} ({exc.strerror or exc})", file=sys.stderr)
+        return 74
     except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM as Terminated
         print("symclosure: interrupted", file=sys.stderr)
         return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)

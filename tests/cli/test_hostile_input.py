@@ -99,3 +99,38 @@ def test_plot_outputs_are_all_or_none(tmp_path, capsys, monkeypatch):
     _one_line_error(capsys, ["plot", "derivations/second_order/fig3b.toml", "--no-neighbours", "-o", str(a),
                              "-o", str(b)], "b.pdf: cannot write (No space left on device)")
     assert list(tmp_path.iterdir()) == []
+
+
+def _run(args, **kw):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "symclosure.cli", *args], capture_output=True, text=True, **kw)
+
+
+def test_a_full_disk_is_one_line_and_status_74():
+    with open("/dev/full", "w") as full:
+        import subprocess
+        import sys
+
+        done = subprocess.run([sys.executable, "-m", "symclosure.cli", "certify", "derivations/matrices/eq41.json"],
+                              stdout=full, stderr=subprocess.PIPE, text=True)
+    assert done.returncode == 74
+    assert done.stderr == "symclosure: error: cannot write the output (No space left on device)\n"
+
+
+@pytest.mark.parametrize("argv", [["certify", "derivations/fig3d.toml"], ["show", "derivations/fig3d.toml"],
+                                  ["forces", "derivations/fig4.toml"]])
+def test_output_piped_into_head_exits_as_sigpipe(argv):
+    """A reader that goes away (``| head -1``) ends the command quietly, with SIGPIPE's conventional 141."""
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen([sys.executable, "-m", "symclosure.cli", *argv], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    proc.stdout.readline()
+    proc.stdout.close()  # the reader goes away before the command has written everything
+    err = proc.stderr.read().decode()
+    status = proc.wait(timeout=120)
+    assert status in (0, 141), (status, err)  # 0 only if everything fitted in the pipe before it closed
+    assert "Traceback" not in err and err == ""
