@@ -30,13 +30,13 @@ True
 from __future__ import annotations
 
 import math
-import re
 
 import flint
 import sympy
 from flint import arb, arb_mat, fmpq
-from sympy.parsing.sympy_parser import auto_number, convert_xor, parse_expr, rationalize
-
+from symclosure.verify.expressions import MAX_PI_DENOMINATOR, parse
+from symclosure.verify.fields import check_fields
+from symclosure.verify.inputs import echo
 from symclosure.verify.result import CheckResult
 
 __all__ = ["LIMIT_BITS", "check_irrational_report"]
@@ -47,9 +47,8 @@ _NAMES = {
     "pi": sympy.pi, "E": sympy.E, "sqrt": sympy.sqrt, "cbrt": sympy.cbrt, "root": sympy.root,
     "sin": sympy.sin, "cos": sympy.cos, "tan": sympy.tan, "cot": sympy.cot, "asin": sympy.asin,
     "acos": sympy.acos, "atan": sympy.atan, "atan2": sympy.atan2, "exp": sympy.exp, "log": sympy.log,
-    "Rational": sympy.Rational, "Integer": sympy.Integer, "Float": sympy.Float,
+    "Rational": sympy.Rational, "Integer": sympy.Integer,
 }
-_TEXT = re.compile(r"[0-9A-Za-z_+\-*/^().,\s]*")
 
 
 class _Fail(Exception):
@@ -57,23 +56,19 @@ class _Fail(Exception):
 
 
 def _parse(x, what):
-    if isinstance(x, bool) or not isinstance(x, (str, int)):
-        raise _Fail(f"{what}: {x!r} is not an exact number")
-    text = str(x)
-    if not _TEXT.fullmatch(text) or "__" in text:
-        raise _Fail(f"{what}: {text!r} is not an exact number")
-    for name in re.findall(r"[A-Za-z_][A-Za-z_0-9]*", re.sub(r"\d+(?:\.\d*)?[eE][+-]?\d+", "0", text)):
-        if name not in _NAMES:
-            raise _Fail(f"{what}: unknown name {name!r} in {text!r}")
+    """An exact real number, read by the verifier's bounded parser and proved defined (denominators nonzero)."""
     try:
-        e = parse_expr(text, local_dict=dict(_NAMES), global_dict={"__builtins__": {}},
-                       transformations=(auto_number, convert_xor, rationalize))
-    except Exception:
-        raise _Fail(f"{what}: cannot read {text!r}") from None
-    if not isinstance(e, sympy.Expr) or e.free_symbols or e.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan):
-        raise _Fail(f"{what}: {text!r} is not a finite number")
+        e = parse(x, {}, what, _NAMES)
+    except ValueError as exc:
+        raise _Fail(str(exc)) from None
+    if e.free_symbols:
+        raise _Fail(f"{what}: {echo(x)} is not a number")
     if e.is_real is not True:
-        raise _Fail(f"{what}: {text!r} is not evidently real")
+        raise _Fail(f"{what}: {echo(x)} is not evidently real")
+    for node in sympy.preorder_traversal(e):
+        if node.is_Pow and node.exp.is_negative:
+            if _Oracle([]).sign_nonzero(node.base) is None:
+                raise _Fail(f"{what}: {echo(x)} divides by a number not proved nonzero")
     return e
 
 
@@ -160,7 +155,10 @@ def _degree(exprs):
     trig, roots = set(), set()
     for e in exprs:
         _generators(e, trig, roots)
-    d = int(sympy.totient(math.lcm(4, *trig))) // 2 if trig else 1
+    big = math.lcm(4, *trig) if trig else 4
+    if big > 4 * MAX_PI_DENOMINATOR:  # no factoring of a huge modulus: no exact zero tests
+        raise _NotAlgebraic(f"the angles' common denominator exceeds MAX_PI_DENOMINATOR = {MAX_PI_DENOMINATOR}")
+    d = int(sympy.totient(big)) // 2 if trig else 1
     by_base = {}
     for b, q in roots:  # real roots of one base: all in Q(b^(1/lcm))
         by_base[b] = math.lcm(by_base.get(b, 1), q)
@@ -252,6 +250,18 @@ class _Oracle:
             except _NotAlgebraic:
                 bits = None
         return self._loop(lambda: _ball(e), bits)
+
+    def sign_nonzero(self, e):
+        """+1 or -1 when an Arb ball of e excludes 0 (no zero test), else None."""
+        if isinstance(e, sympy.Rational):
+            return None if e == 0 else (1 if e > 0 else -1)
+        prec = 64
+        while prec <= 4096:
+            x = _at(prec, lambda: _ball(e))
+            if x > 0 or x < 0:
+                return 1 if x > 0 else -1
+            prec *= 2
+        return None
 
     def minor_zero(self, A):
         """True if the square exact matrix A (sympy entries) is singular, False if not, None if unknown."""
@@ -577,10 +587,15 @@ def check_irrational_report(matrix, report: dict) -> CheckResult:
         g = len(M[0]) if n else 0
         if n == 0 or g == 0 or any(len(r) != g for r in M):
             raise _Fail("M must be a non-empty rectangular matrix")
-        if "g" in report and report["g"] != g:
-            raise _Fail(f"report says g = {report['g']}, M has {g} columns")
-        if "constraints" in report and report["constraints"] != n:
-            raise _Fail(f"report says {report['constraints']} constraints, M has {n} rows")
+        problem = check_fields(report, n, g)
+        if problem:
+            raise _Fail(problem)
+        scaling = report.get("scaling")
+        if scaling is not None:  # the solver's route to a rational matrix: each factor must be > 0
+            for key in ("rows", "columns"):
+                for k, x in enumerate(scaling[key]):
+                    if _Oracle([]).sign(_parse(x, f"scaling.{key}[{k}]")) != 1:
+                        raise _Fail(f"scaling.{key}[{k}] is not proved > 0")
         checked = _check(M, report)
     except _Fail as exc:
         return CheckResult(False, (str(exc),), ())

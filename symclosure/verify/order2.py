@@ -150,8 +150,7 @@ def _iv(e):
         if x == sympy.Rational(-1, 2):
             return 1 / iv.sqrt(bi)
         return iv.exp(_iv(x) * iv.log(bi))
-    fns = {sympy.sin: iv.sin, sympy.cos: iv.cos, sympy.tan: iv.tan, sympy.exp: iv.exp, sympy.log: iv.log,
-           sympy.atan: iv.atan}
+    fns = {sympy.sin: iv.sin, sympy.cos: iv.cos, sympy.tan: iv.tan, sympy.exp: iv.exp, sympy.log: iv.log}
     if type(e) in fns:
         return fns[type(e)](_iv(e.args[0]))
     raise _Fail(f"cannot enclose {e} in an interval")

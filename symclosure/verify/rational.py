@@ -35,6 +35,8 @@ import sys
 from decimal import Decimal
 from fractions import Fraction
 
+from symclosure.verify.fields import check_fields
+from symclosure.verify.inputs import MAX_ENTRY_CHARS, echo
 from symclosure.verify.result import CheckResult
 
 __all__ = ["CheckResult", "check_report"]
@@ -55,17 +57,20 @@ def _number(x, what):
     """An exact rational from an int, a Fraction, a finite Decimal or a string like "-7/2"."""
     if isinstance(x, Decimal):  # a JSON number read exactly
         if not x.is_finite() or abs(x.as_tuple().exponent) > MAX_EXPONENT:
-            raise _Fail(f"{what}: {x} is not a finite exact number of reasonable size")
+            raise _Fail(f"{what}: {echo(x)} is not a finite exact number of reasonable size")
         return Fraction(x)
     if isinstance(x, bool) or not isinstance(x, (str, int, Fraction)):
-        raise _Fail(f"{what}: {x!r} is not an exact number")
+        raise _Fail(f"{what}: {echo(x)} is not an exact number")
     if isinstance(x, str):
         m = _TOKEN.fullmatch(x)
         if m is None:
-            raise _Fail(f"{what}: {x!r} is not an exact rational")
+            raise _Fail(f"{what}: {echo(x)} is not an exact rational")
         if m.group(3) and abs(int(m.group(3)[1:])) > MAX_EXPONENT:
-            raise _Fail(f"{what}: {x!r} has an exponent beyond {MAX_EXPONENT}")
+            raise _Fail(f"{what}: {echo(x)} has an exponent beyond the verifier's limit MAX_EXPONENT = {MAX_EXPONENT}")
     try:
+        if isinstance(x, str) and len(x) > MAX_ENTRY_CHARS:
+            raise _Fail(f"{what}: an entry of {len(x):,} characters, beyond the verifier's limit "
+                        f"MAX_ENTRY_CHARS = {MAX_ENTRY_CHARS:,}")
         if isinstance(x, str) and len(x) > 4000:  # beyond Python's default int/str limit
             old = sys.get_int_max_str_digits()
             sys.set_int_max_str_digits(0)
@@ -75,7 +80,7 @@ def _number(x, what):
                 sys.set_int_max_str_digits(old)
         return Fraction(x)
     except (ValueError, ZeroDivisionError):
-        raise _Fail(f"{what}: {x!r} is not an exact rational") from None
+        raise _Fail(f"{what}: {echo(x)} is not an exact rational") from None
 
 
 def _vector(obj, length, what):
@@ -208,10 +213,9 @@ def check_report(matrix, report: dict) -> CheckResult:
         verdict = report.get("verdict")
         if verdict not in VERDICTS:
             raise _Fail(f"unknown verdict {verdict!r}; expected one of {', '.join(VERDICTS)}")
-        if "g" in report and report["g"] != g:
-            raise _Fail(f"report says g = {report['g']}, M has {g} columns")
-        if "constraints" in report and report["constraints"] != n:
-            raise _Fail(f"report says {report['constraints']} constraints, M has {n} rows")
+        problem = check_fields(report, n, g)
+        if problem:
+            raise _Fail(problem)
         cert = report.get("certificate")
         if not isinstance(cert, dict):
             raise _Fail("the certificate is missing")
@@ -280,7 +284,7 @@ def _zero_combination(Mi, d, lam, g):
     s = _left_products(Mi, d, lam, g)
     bad = [j for j, v in enumerate(s) if v != 0]
     if bad:
-        raise _Fail(f"weights^T M is not zero (column {bad[0]}: {s[bad[0]]})")
+        raise _Fail(f"weights^T M is not zero (column {bad[0]}: {echo(s[bad[0]])})")
 
 
 def _check_free_cone(Mi, g, cone):

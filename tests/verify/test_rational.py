@@ -29,6 +29,8 @@ def test_checker_module_imports_nothing_from_the_solver():
     assert imports == [
         "from __future__ import annotations", "import re", "import sys",
         "from decimal import Decimal", "from fractions import Fraction",
+        "from symclosure.verify.fields import check_fields",
+        "from symclosure.verify.inputs import MAX_ENTRY_CHARS, echo",
         "from symclosure.verify.result import CheckResult",
         "from symclosure.verify.irrational import check_irrational_report",
     ]
@@ -41,7 +43,7 @@ def test_irrational_checker_shares_no_code_with_the_solver():
     imports = [line.strip() for line in source.splitlines() if line.strip().startswith(("import ", "from "))]
     solver = ("closure", "algebraic", "interval", "cone", "linalg", "propose", "numbers", "certificate")
     local = [line.split()[1] for line in imports if line.split()[1].startswith((".", "symclosure"))]
-    assert local == ["symclosure.verify.result"]  # only CheckResult, the shared result type
+    assert all(m.startswith("symclosure.verify.") for m in local)  # the verifier's own modules only
     assert not [m for m in local if m.rsplit(".", 1)[-1] in solver]
 
 
@@ -65,9 +67,9 @@ def _tampered(M, edit):
         (EQ41, lambda r: r["certificate"].update(weights=["1", "1", "1", "0"]), "weights are not > 0"),
         (EQ41, lambda r: r["certificate"].update(weights=["2", "1", "1", "1"]), "weights^T M is not zero"),
         (EQ41, lambda r: r["certificate"].update(basis_rows=[0, 1, 1]), "3 distinct rows"),
-        (EQ41, lambda r: r.update(verdict="not-form-closed"), "is missing or not a list"),
+        (EQ41, lambda r: r.update(verdict="not-form-closed"), "certificate has no weights"),
         (EQ47, lambda r: r.update(verdict="form-closed", certificate={"weights": ["1", "1", "1"], "basis_rows": [0, 1, 2]}),
-         "singular"),
+         "has no free cone"),
         (EQ47, lambda r: r["certificate"].update(motion=["0", "0", "0"]), "motion must be nonzero"),
         (EQ47, lambda r: r["certificate"].update(weights=["0", "0", "0"]), "not all zero"),
         (EQ47, lambda r: r["free_cone"].update(lineality=[]), "not a basis of ker M"),
