@@ -111,6 +111,8 @@ _UNARY_PI = {
 }
 
 
+# Deliberate duplicate: symclosure/verify/irrational.py (_ball) has its own copy of this evaluator,
+# because the independent verifier shares no code with the solver (issue 10).
 def _eval(e) -> arb:
     if isinstance(e, (Fraction, int)):
         return exact_ball(e)

@@ -22,9 +22,8 @@ exerts on the object along the contact normal :math:`y_i` (towards the
 object), so :math:`f_i \ge 0` for a real contact. The power balance is
 :math:`t^T\omega = f^T v` for every motion, hence :math:`J^T f = T^{-T} t`.
 
-Every value is exact; a sign is decided exactly (rationals directly, other
-real algebraic numbers by an exact zero test and then rigorous Arb balls),
-never by a float.
+Every value is exact; every sign and zero is decided by the one oracle,
+:mod:`symclosure.exact.sign`, never by a float.
 
 Examples
 --------
@@ -53,8 +52,10 @@ from typing import Mapping
 
 import sympy
 
-from symclosure.errors import InputError, ShapeError, UnsupportedEntryError
-from symclosure.model.fourbar import FourBarFinger, _configuration, _exact_simplify, _is_zero, exact_value
+from symclosure.errors import InputError, ShapeError
+from symclosure.exact.parse import exact_value
+from symclosure.exact.sign import is_zero, sign, tidy
+from symclosure.model.fourbar import FourBarFinger, _configuration
 from symclosure.model.fourbar import actuation_row as fourbar_row
 from symclosure.model.tendon import PulleyFinger
 from symclosure.model.tendon import actuation_row as tendon_row
@@ -153,19 +154,19 @@ def contact_forces(J, T, t) -> ContactForces:
     ((3/4,), ())
     """
     J, T = sympy.Matrix(J), sympy.Matrix(T)
-    t = tuple(exact_value(v, f"torques[{i}]", symbolic=False) for i, v in enumerate(t))
+    t = tuple(exact_value(v, f"torques[{i}]") for i, v in enumerate(t))
     n = len(t)
     if J.shape != (n, n) or T.shape != (n, n):
         raise ShapeError(f"contact_forces: J is {J.shape}, T is {T.shape}, t has {n} entries; expected {n}x{n} matrices")
     for name, M in (("J", J), ("T", T)):
         if M.free_symbols:
             raise InputError(f"contact_forces: {name} has free symbols {sorted(map(str, M.free_symbols))}; evaluate it at a configuration first")
-    if _is_zero(J.det(), "det J"):
+    if is_zero(J.det(), "det J"):
         raise InputError("contact_forces: J is singular (a contact at a joint, or a phalanx of zero lever arm); the forces are not determined")
-    if _is_zero(T.det(), "det T"):
+    if is_zero(T.det(), "det T"):
         raise InputError("contact_forces: T is singular")
     tau = T.inv().T * sympy.Matrix(t)  # joint torques, eq. J^T f = T^{-T} t
-    f = J.T.LUsolve(tau).applyfunc(_exact_simplify)
+    f = J.T.LUsolve(tau).applyfunc(tidy)
     forces = tuple(f)
     signs = tuple(exact_sign(v, f"f_{i + 1}") for i, v in enumerate(forces))
     ejected = tuple(i + 1 for i, s in enumerate(signs) if s < 0)
@@ -210,78 +211,22 @@ def finger_forces(finger, locations, at: Mapping, torques, lengths=None) -> Cont
         c, si = cs[s]
         rep[sympy.cos(s)] = c
         rep[sympy.sin(s)] = si
-    J = J.xreplace(rep).applyfunc(_exact_simplify)
+    J = J.xreplace(rep).applyfunc(tidy)
     return contact_forces(J, transmission_matrix(row), torques)
 
 
 # --------------------------------------------------------------------------- exact signs
 
 
-def _arb(expr: sympy.Expr):
-    """A rigorous Arb ball enclosing a real constant sympy expression."""
-    from flint import arb, fmpq
-
-    if expr.is_Rational:
-        return arb(fmpq(int(expr.p), int(expr.q)))
-    if expr is sympy.pi:
-        return arb.pi()
-    if expr.is_Add:
-        out = arb(0)
-        for a in expr.args:
-            out += _arb(a)
-        return out
-    if expr.is_Mul:
-        out = arb(1)
-        for a in expr.args:
-            out *= _arb(a)
-        return out
-    if expr.is_Pow:
-        base, e = expr.args
-        if e.is_Integer:
-            return _arb(base) ** int(e)
-        if e.is_Rational:
-            b = _arb(base)
-            if not b > 0:
-                raise UnsupportedEntryError(f"cannot bound {expr}: a fractional power of a base not known positive")
-            return (b.log() * _arb(e)).exp()
-    funcs = {sympy.sin: "sin", sympy.cos: "cos", sympy.tan: "tan", sympy.atan: "atan", sympy.exp: "exp", sympy.log: "log"}
-    if expr.func in funcs:
-        return getattr(_arb(expr.args[0]), funcs[expr.func])()
-    raise UnsupportedEntryError(f"cannot bound {expr} exactly (unsupported function {expr.func})")
-
-
 def exact_sign(value, where: str = "value") -> int:
-    """The sign of a real exact constant, decided without floats.
-
-    Rationals are compared directly; otherwise zero is tested exactly (minimal
-    polynomial) and the sign is read from Arb balls of growing precision.
+    """The sign of a real exact constant, decided without floats: THE oracle, :func:`symclosure.exact.sign.sign`.
 
     >>> exact_sign(sympy.Rational(-1, 3)), exact_sign(sympy.sqrt(2) - sympy.Rational(7, 5))
     (-1, 1)
-    >>> exact_sign(sympy.sqrt(8) - 2 * sympy.sqrt(2))
-    0
+    >>> exact_sign(sympy.sqrt(8) - 2 * sympy.sqrt(2)), exact_sign("cos(1/7) - 99/100")
+    (0, -1)
     """
-    from flint import ctx
-
-    v = _exact_simplify(sympy.sympify(value))
-    if v.free_symbols:
-        raise InputError(f"{where}: {v} has free symbols; expected a number")
-    if v.is_Rational:
-        return int(v.p > 0) - int(v.p < 0)
-    if _is_zero(v, where):
-        return 0
-    old = ctx.prec
-    try:
-        for prec in (64, 128, 256, 512, 1024, 4096):
-            ctx.prec = prec
-            b = _arb(v)
-            if b > 0:
-                return 1
-            if b < 0:
-                return -1
-    finally:
-        ctx.prec = old
-    raise UnsupportedEntryError(f"{where}: could not separate {v} from 0 at 4096 bits")  # pragma: no cover
+    return sign(value, where)
 
 
 def forces_report(result: ContactForces) -> str:

@@ -79,15 +79,15 @@ Matrix([[1, 1]])
 
 from __future__ import annotations
 
-import numbers as _numbers
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Mapping
 
 import sympy
 
-from symclosure.errors import FloatInputError, InputError, ShapeError, UnsupportedEntryError
-from symclosure.exact.parse import parse_exact, parse_expression
+from symclosure.errors import InputError, ShapeError
+from symclosure.exact.parse import exact_value as read_exact
+from symclosure.exact.sign import is_zero, tidy
 
 __all__ = [
     "FourBarFinger",
@@ -107,7 +107,8 @@ __all__ = [
 
 
 def exact_value(value, where: str, *, symbolic: bool = True) -> sympy.Expr:
-    """Read an exact number (or, if ``symbolic``, an exact expression with symbols).
+    """Read an exact number (or, if ``symbolic``, an exact expression with symbols): THE reader,
+    :func:`symclosure.exact.parse.exact_value`.
 
     Floats are refused; strings are parsed exactly ("0.1" is 1/10).
 
@@ -118,26 +119,7 @@ def exact_value(value, where: str, *, symbolic: bool = True) -> sympy.Expr:
       ...
     symclosure.errors.FloatInputError: l_1: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
     """
-    if isinstance(value, bool):
-        raise InputError(f"{where}: got the boolean {value!r}; expected an exact number")
-    if isinstance(value, sympy.Basic):
-        if not isinstance(value, sympy.Expr):
-            raise InputError(f"{where}: {value!r} is not a number")
-        if value.atoms(sympy.Float):
-            raise FloatInputError(f"{where}: {value} contains a sympy Float; use sympy.Rational instead")
-        if value.free_symbols and not symbolic:
-            raise InputError(f"{where}: {value} has free symbols; expected a number")
-        return value
-    if isinstance(value, str):
-        expr = parse_expression(value.strip(), where)
-        return exact_value(expr, where, symbolic=symbolic)
-    if isinstance(value, (Fraction, _numbers.Integral)) or isinstance(value, float) or hasattr(value, "dtype"):
-        q = parse_exact(value, where)  # refuses floats with the exact alternative
-        return sympy.Rational(q.numerator, q.denominator)
-    raise InputError(
-        f"{where}: got {value!r} of type {type(value).__name__}; expected an int, a Fraction, "
-        f"an exact string such as '3/2' or a sympy expression"
-    )
+    return read_exact(value, where, symbolic=symbolic)
 
 
 @dataclass(frozen=True)
@@ -400,23 +382,13 @@ def _substitute(expr, finger: FourBarFinger, cs: dict):
     return expr.xreplace(rep)
 
 
-def _exact_simplify(v: sympy.Expr) -> sympy.Expr:
-    v = sympy.cancel(sympy.together(v))
-    if v.is_Rational or v.free_symbols:
-        return v
-    return sympy.radsimp(sympy.simplify(v))
+# THE exact tidying and THE zero test (symclosure.exact.sign); the old private names stay for callers.
+_exact_simplify = tidy
 
 
 def _is_zero(v: sympy.Expr, where: str) -> bool:
-    """Exact zero test: rationals directly, algebraic numbers by their minimal polynomial."""
-    v = _exact_simplify(v)
-    if v.is_Rational:
-        return v == 0
-    x = sympy.Dummy("x")
-    try:
-        return sympy.minimal_polynomial(v, x) == x
-    except (NotImplementedError, sympy.polys.polyerrors.NotAlgebraic):
-        raise UnsupportedEntryError(f"{where}: cannot decide exactly whether {v} is zero (not algebraic)") from None
+    """Exact zero test by the one oracle (raises SignUndecidable rather than guess)."""
+    return is_zero(v, where)
 
 
 def _check_closure(finger: FourBarFinger, cs: dict) -> None:

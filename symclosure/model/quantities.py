@@ -23,17 +23,15 @@ symclosure.errors.FloatInputError: finger f1: lengths[0]: got the float 0.5; flo
 
 from __future__ import annotations
 
-import numbers as _numbers
 import re
 from dataclasses import dataclass
-from decimal import Decimal
 from fractions import Fraction
 from typing import Mapping
 
 import sympy
 
-from symclosure.errors import FloatInputError, InputError
-from symclosure.exact.parse import parse_exact, parse_expression
+from symclosure.errors import InputError
+from symclosure.exact.parse import exact_value
 
 __all__ = [
     "Angle",
@@ -45,47 +43,22 @@ __all__ = [
 _DEG = re.compile(r"^(.*?)\s*(deg|degree|degrees|°)$")
 _RAD = re.compile(r"^(.*?)\s*(rad|radian|radians)$")
 _TAN_HALF = re.compile(r"^tan_half\s*:\s*(.+)$")
-_RATIONAL_TEXT = re.compile(r"[+-]?\d+(?:\.\d*)?(?:\s*/\s*[+-]?\d+)?")
 
 
 def exact_expr(value, where: str, symbols: Mapping[str, sympy.Symbol] | None = None) -> sympy.Expr:
     """An exact sympy expression from an int, Fraction, Decimal, exact string or sympy expression.
 
-    Floats (Python, NumPy or sympy) are refused with the exact alternative.
+    Floats (Python, NumPy or sympy) are refused with the exact alternative. This is THE
+    reader, :func:`symclosure.exact.parse.exact_value`, plus the model's :class:`Angle`.
 
     >>> exact_expr("0.1", "x"), exact_expr(Fraction(2, 3), "x"), exact_expr("sqrt(2)", "x")
     (1/10, 2/3, sqrt(2))
     >>> exact_expr("l + 1", "x", {"l": sympy.Symbol("l")})
     l + 1
     """
-    if isinstance(value, bool):
-        raise InputError(f"{where}: got the boolean {value!r}; expected an exact number")
     if isinstance(value, Angle):
         return value.expr
-    if isinstance(value, sympy.Basic):
-        if not isinstance(value, sympy.Expr):
-            raise InputError(f"{where}: {value!r} is not a number or an expression")
-        if value.atoms(sympy.Float):
-            raise FloatInputError(f"{where}: {value} contains a sympy Float; use sympy.Rational instead")
-        return value
-    if isinstance(value, str):
-        text = value.strip()
-        if not text:
-            raise InputError(f"{where}: empty text; expected an exact number or expression")
-        if _RATIONAL_TEXT.fullmatch(text):  # fast path: integers, fractions, decimals
-            q = parse_exact(text, where)
-            return sympy.Rational(q.numerator, q.denominator)
-        expr = parse_expression(text, where, dict(symbols or {}))
-        if expr.atoms(sympy.Float):  # pragma: no cover - rationalize removes them
-            raise FloatInputError(f"{where}: {text!r} gave a float")
-        return expr
-    if isinstance(value, (Fraction, Decimal, _numbers.Integral, float)) or hasattr(value, "dtype"):
-        q = parse_exact(value, where)
-        return sympy.Rational(q.numerator, q.denominator)
-    raise InputError(
-        f"{where}: got {value!r} of type {type(value).__name__}; expected an int, a Fraction, an exact "
-        f"string such as '3/2' or 'sqrt(3)/2', or a sympy expression"
-    )
+    return exact_value(value, where, symbols=symbols, symbolic=True)
 
 
 @dataclass(frozen=True)

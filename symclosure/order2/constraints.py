@@ -31,33 +31,22 @@ from fractions import Fraction
 
 import sympy
 
-from symclosure.errors import FloatInputError, InputError, ShapeError
-from symclosure.exact.parse import parse_expression, parse_real
+from symclosure import limits
+from symclosure.errors import FloatInputError, InputError, LimitError, ShapeError, SignUndecidable
+from symclosure.exact.parse import clip, exact_value, parse_expression
+from symclosure.exact.sign import sign, tidy
 
 __all__ = [
     "ConstraintSystem",
     "as_expr",
     "check_active",
+    "check_smooth",
     "check_table",
     "exact_value",
     "positive_step",
     "system_from_text",
     "tidy",
 ]
-
-
-def exact_value(value, where: str = "") -> sympy.Expr:
-    """An exact real number as a sympy expression (Rational or algebraic, never a Float).
-
-    >>> exact_value("0.1"), exact_value("sqrt(3)/2"), exact_value(Fraction(-7, 2))
-    (1/10, sqrt(3)/2, -7/2)
-    >>> exact_value(0.5, "at.x")
-    Traceback (most recent call last):
-      ...
-    symclosure.errors.FloatInputError: at.x: got the float 0.5; floats are not exact. Pass the string '0.5' or Fraction(1, 2) instead
-    """
-    x = parse_real(value, where)
-    return sympy.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x
 
 
 def _symbol(name: str) -> sympy.Symbol:
@@ -207,25 +196,16 @@ def _tidy_function(e) -> sympy.Expr:
 
 
 def as_expr(x) -> sympy.Expr:
-    """An exact number as a sympy expression: a Fraction becomes a Rational, the rest is sympified.
+    """An exact number as a sympy expression: sympy values as they are, anything else by THE reader.
 
     Internal (used by :mod:`symclosure.order2.second_order` and :mod:`symclosure.order2.neighbours`) on values
     that are already exact (Fractions from :func:`symclosure.certify`, sympy numbers).
     """
+    if isinstance(x, sympy.Basic):
+        return x
     if isinstance(x, Fraction):
         return sympy.Rational(x.numerator, x.denominator)
-    return sympy.sympify(x)
-
-
-def tidy(e) -> sympy.Expr:
-    """A tidier exact form of an exact number (never changes its value)."""
-    e = sympy.sympify(e)
-    if e.is_Rational:
-        return e
-    e = sympy.expand(e)
-    if not e.has(sympy.Function):
-        e = sympy.radsimp(e)
-    return e
+    return exact_value(x)
 
 
 def system_from_text(variables, constraints, at, names=(), *, name: str = "", source: str = "",
@@ -290,10 +270,123 @@ def system_from_text(variables, constraints, at, names=(), *, name: str = "", so
 
 
 def positive_step(value, where: str) -> sympy.Rational:
+    """The step of the neighbour study (§V): a positive exact rational of bounded size.
+
+    >>> positive_step("1/100", "step")
+    1/100
+    >>> positive_step("1e-40", "--step")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.LimitError: --step: '1e-40' has 41 digits (limit symclosure.limits.MAX_STEP_DIGITS = 30)
+    """
     x = exact_value(value, where)
     if not x.is_Rational or x <= 0:
-        raise InputError(f"{where}: {value!r}; expected a positive exact rational such as '1/100'")
+        raise InputError(f"{where}: {clip(value)}; expected a positive exact rational such as '1/100'")
+    digits = max(len(str(abs(int(x.p)))), len(str(int(x.q))))
+    if digits > limits.MAX_STEP_DIGITS:
+        raise LimitError(f"{where}: {clip(value)} has {digits} digits "
+                         f"(limit symclosure.limits.MAX_STEP_DIGITS = {limits.MAX_STEP_DIGITS})")
     return x
+
+
+# -- smoothness at w0 (issue 11: a non-differentiable constraint must never be differentiated) -------
+_ENTIRE = (sympy.exp, sympy.sin, sympy.cos, sympy.atan)
+
+
+def check_smooth(system: ConstraintSystem, where: str = "") -> None:
+    """Prove every constraint function analytic near :math:`w_0`, or refuse it in one line.
+
+    M (eq. 33-34), the Hessians of order 2 and the Taylor coefficients of an
+    escape path are derivatives at :math:`w_0`: they mean something only where
+    the functions are smooth. Polynomials, ``exp``, ``sin``, ``cos`` and ``atan``
+    are analytic everywhere. Each other construct is analytic near
+    :math:`w_0` under a condition proved by the sign oracle at :math:`w_0`:
+    a root or non-integer power ``A**r`` and ``log(A)`` need ``A(w0) > 0``; a
+    negative power needs ``A(w0) != 0``; ``tan``/``cot`` a nonzero cosine/sine;
+    ``asin``/``acos`` ``|A(w0)| < 1``; ``atan2(y, x)`` ``x(w0) > 0`` or
+    ``y(w0) != 0``; ``Abs``, ``sign`` and ``Heaviside`` a nonzero argument;
+    ``Min``/``Max`` a unique active argument; ``floor``/``ceiling`` a
+    rational non-integer argument. ``Piecewise``, ``DiracDelta`` and any other
+    function are refused.
+
+    >>> s = system_from_text(["x", "y"], ["y - x**2 + 2*x*sqrt(x**2)", "-y"], [0, 0])
+    >>> check_smooth(s, "f.toml")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: f.toml: constraint phi_1: Abs(x) is not smooth at w0 (its argument x is 0 there); the analysis differentiates the constraints, so they must be smooth (analytic) near w0
+    """
+    p = system.point()
+    pre = f"{where}: " if where else ""
+    for name, phi in zip(system.names, system.functions):
+        seen = set()
+        for node in sympy.preorder_traversal(phi):
+            if node in seen or node.is_Atom:
+                continue
+            seen.add(node)
+            why = _not_smooth(node, p)
+            if why:
+                raise InputError(f"{pre}constraint {name}: {clip(sympy.sstr(node), 60)[1:-1]} is not smooth at w0 "
+                                 f"({why}); the analysis differentiates the constraints, so they must be smooth "
+                                 "(analytic) near w0")
+
+
+def _at_w0(e, p, what: str) -> int | str:
+    """The proved sign of e at w0, or a reason string when it cannot be proved."""
+    try:
+        return sign(e.xreplace(p), what)
+    except (SignUndecidable, InputError) as exc:
+        return f"its sign at w0 cannot be proved: {exc}"
+
+
+def _not_smooth(node, p) -> str | None:
+    """None when ``node`` (applied to smooth arguments) is analytic near w0, else why not."""
+    if node.is_Add or node.is_Mul or isinstance(node, _ENTIRE):
+        return None
+    if node.is_Pow:
+        b, e = node.args
+        if e.is_Integer and e >= 0:
+            return None
+        if not b.free_symbols:
+            return None if e.free_symbols or sign(b, "base") > 0 else "a non-integer power of a number <= 0"
+        s = _at_w0(b, p, "base")
+        if isinstance(s, str):
+            return s
+        if e.is_Integer:
+            return None if s != 0 else f"it divides by {clip(sympy.sstr(b), 40)[1:-1]}, which is 0 at w0"
+        return None if s > 0 else (f"the base {clip(sympy.sstr(b), 40)[1:-1]} is "
+                                   + ("0" if s == 0 else "negative") + " at w0")
+    f, args = node.func, node.args
+    if f is sympy.log:
+        s = _at_w0(args[0], p, "log")
+        return s if isinstance(s, str) else (None if s > 0 else "its argument is not positive at w0")
+    if f in (sympy.tan, sympy.cot):
+        s = _at_w0((sympy.cos if f is sympy.tan else sympy.sin)(args[0]), p, str(f))
+        return s if isinstance(s, str) else (None if s != 0 else "it has a pole at w0")
+    if f in (sympy.asin, sympy.acos):
+        s = _at_w0(1 - args[0] ** 2, p, str(f))
+        return s if isinstance(s, str) else (None if s > 0 else "its argument is not inside (-1, 1) at w0")
+    if f is sympy.atan2:
+        sx, sy = _at_w0(args[1], p, "atan2"), _at_w0(args[0], p, "atan2")
+        if isinstance(sx, str) or isinstance(sy, str):
+            return sx if isinstance(sx, str) else sy
+        return None if (sx > 0 or sy != 0) else "it is on its branch cut or undefined at w0"
+    if f in (sympy.Abs, sympy.sign, sympy.Heaviside):
+        s = _at_w0(args[0], p, str(f))
+        if isinstance(s, str):
+            return s
+        return None if s != 0 else f"its argument {clip(sympy.sstr(args[0]), 40)[1:-1]} is 0 there"
+    if f in (sympy.Min, sympy.Max):
+        vals = [a.xreplace(p) for a in args]
+        try:
+            best = [i for i in range(len(vals))
+                    if all(sign(vals[i] - v) * (1 if f is sympy.Max else -1) >= 0 for v in vals)]
+        except (SignUndecidable, InputError) as exc:
+            return f"its active argument at w0 cannot be proved: {exc}"
+        return None if len(best) == 1 else "two of its arguments are equal and active at w0"
+    if f in (sympy.floor, sympy.ceiling):
+        v = args[0].xreplace(p)
+        return None if (v.is_Rational and not v.is_Integer) else "its argument may be an integer at w0"
+    return f"{f.__name__} is not a smooth function symclosure can prove analytic"
 
 
 def _expression(text, where: str, names: dict) -> sympy.Expr:
@@ -306,8 +399,6 @@ def _expression(text, where: str, names: dict) -> sympy.Expr:
 
 def check_active(system: ConstraintSystem, pre: str = "") -> None:
     """Every constraint must be active at w0: phi_i(w0) = 0 (exactly)."""
-    from symclosure.exact.sign import sign  # local: exact_sign imports nothing from here
-
     for name, value in zip(system.names, system.values()):
         if sign(value, f"{pre}constraint {name} at w0") != 0:
             raise InputError(

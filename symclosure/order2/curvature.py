@@ -43,7 +43,9 @@ from dataclasses import dataclass
 
 import sympy
 
-from symclosure.order2.constraints import ConstraintSystem, check_active, check_table, tidy, positive_step, exact_value
+from symclosure.exact.parse import exact_value
+from symclosure.exact.sign import is_zero, sign, tidy
+from symclosure.order2.constraints import ConstraintSystem, check_active, check_table, positive_step
 from symclosure.errors import InputError
 
 __all__ = [
@@ -98,26 +100,26 @@ class PlanarContact:
         object.__setattr__(self, "finger_radius", _radius(self.finger_radius, f"{w}: finger_radius"))
         if len(self.point) != 2 or len(self.normal) != 2:
             raise InputError(f"{w}: point and normal must have 2 entries (planar)")
-        from symclosure.exact.sign import is_zero
-
         if not is_zero(self.normal[0] ** 2 + self.normal[1] ** 2 - 1, f"{w}: |normal|^2 - 1"):
             raise InputError(f"{w}: normal {list(self.normal)} is not a unit vector (exactly); "
                              "e.g. [\"-sqrt(3)/2\", \"-1/2\"] or [\"3/5\", \"4/5\"]")
         ro, rf = self.object_radius, self.finger_radius
+        so = None if ro is FLAT else sign(ro, f"{w}: object_radius")  # every sign by the oracle
+        sf = None if rf is FLAT else sign(rf, f"{w}: finger_radius")
         if ro is FLAT and rf is FLAT:
             raise InputError(f"{w}: both surfaces flat is a line contact; model it as two point "
                              "contacts at the ends of the common segment")
         if ro is not FLAT and rf is not FLAT:
-            if ro == 0 and rf == 0:
+            if so == 0 and sf == 0:
                 raise InputError(f"{w}: a vertex against a pointed finger has no contact normal")
-            if (ro < 0 or rf < 0) and not (ro + rf < 0):
+            if (so < 0 or sf < 0) and not sign(ro + rf, f"{w}: rho_o + rho_f") < 0:
                 raise InputError(f"{w}: radii {ro} and {rf}: the concave surface must have the larger "
                                  "radius (rho_o + rho_f < 0), else the surfaces interpenetrate")
-            if ro < 0 and rf < 0:
+            if so < 0 and sf < 0:
                 raise InputError(f"{w}: two concave surfaces cannot touch at a point")
-        elif ro is FLAT and rf < 0:
+        elif ro is FLAT and sf < 0:
             raise InputError(f"{w}: a concave finger cannot touch a flat face at one point")
-        elif rf is FLAT and ro < 0:
+        elif rf is FLAT and so < 0:
             raise InputError(f"{w}: a concave object cannot touch a flat finger at one point")
 
 
@@ -147,8 +149,8 @@ def contact_gap(contact: PlanarContact, x, y, psi) -> sympy.Expr:
     s = ro + rf
     c_f = p - rf * n
     d = R * c_o + t - c_f
-    sigma = 1 if s > 0 else -1
-    return sigma * (sympy.sqrt(sympy.expand(sympy.trigsimp(d.dot(d)))) - abs(s))
+    sigma = 1 if sign(s, f"contact {contact.name}: rho_o + rho_f") > 0 else -1
+    return sigma * (sympy.sqrt(sympy.expand(sympy.trigsimp(d.dot(d)))) - sigma * s)
 
 
 def contact_row(contact: PlanarContact) -> tuple:

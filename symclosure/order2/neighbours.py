@@ -39,8 +39,8 @@ import sympy
 
 from symclosure.core.certificate import Undecided, Verdict
 from symclosure.core.dispatch import certify
-from symclosure.order2.constraints import ConstraintSystem, tidy, as_expr, exact_value
-from symclosure.exact.sign import SignUndecidable, sign
+from symclosure.order2.constraints import ConstraintSystem, as_expr, check_smooth, positive_step
+from symclosure.exact.sign import SignUndecidable, sign, tidy
 from symclosure.errors import InputError
 
 __all__ = [
@@ -172,9 +172,8 @@ def neighbour_study(system: ConstraintSystem, step=None, directions=None) -> Heu
         Override the free directions (default: :func:`free_directions`).
     """
     eps = step if step is not None else (system.step if system.step is not None else DEFAULT_STEP)
-    eps = exact_value(eps, "step")
-    if not eps.is_Rational or eps <= 0:
-        raise InputError(f"step = {eps}: expected a positive exact rational such as 1/100")
+    eps = positive_step(eps, "--step")
+    check_smooth(system, system.name or "constraint system")
     first = certify(sympy.Matrix(system.matrix()), columns=system.columns, rows=system.names)
     fv = "undecided" if isinstance(first, Undecided) else first.verdict.value
     if directions is None:

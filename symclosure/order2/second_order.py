@@ -59,10 +59,11 @@ import sympy
 from symclosure import limits
 from symclosure.core.certificate import Certification, Undecided, Verdict
 from symclosure.core.dispatch import certify
-from symclosure.order2.constraints import ConstraintSystem, as_expr, tidy
+from symclosure.order2.constraints import ConstraintSystem, as_expr, check_smooth
 from symclosure.order2.systemfile import load_system
-from symclosure.exact.sign import SignUndecidable, sign, vanishes_identically
-from symclosure.errors import InputError
+from symclosure.exact.parse import clip
+from symclosure.exact.sign import SignUndecidable, sign, tidy, vanishes_identically
+from symclosure.errors import InputError, LimitError
 
 __all__ = [
     "Escape",
@@ -480,7 +481,8 @@ def certify_second_order(system: ConstraintSystem, *, order: int = SERIES_ORDER,
     system : ConstraintSystem
         The constraint functions, active at ``system.at``.
     order : int
-        Taylor order up to which escape paths are expanded (>= 2).
+        Taylor order up to which escape paths are expanded (2 to
+        :data:`symclosure.limits.MAX_SERIES_ORDER`).
     method : {"auto", "exact"}
         Passed to :func:`symclosure.certify` for the first-order analysis.
 
@@ -488,9 +490,21 @@ def certify_second_order(system: ConstraintSystem, *, order: int = SERIES_ORDER,
     -------
     SecondOrderResult, or :class:`~symclosure.core.certificate.Undecided` when even
     the first-order verdict cannot be proved (transcendental M).
+
+    Raises
+    ------
+    InputError
+        When a constraint function is not proved smooth near :math:`w_0`
+        (:func:`~symclosure.order2.constraints.check_smooth`): its derivatives would mean nothing.
+    LimitError
+        When ``order`` exceeds :data:`symclosure.limits.MAX_SERIES_ORDER`.
     """
-    if order < 2:
-        raise InputError(f"order = {order}: the escape expansion needs order >= 2")
+    if isinstance(order, bool) or not isinstance(order, int) or order < 2:
+        raise InputError(f"--series-order {clip(order)}: the escape expansion needs an integer order >= 2")
+    if order > limits.MAX_SERIES_ORDER:
+        raise LimitError(f"--series-order {order:,}: escape paths are expanded up to order "
+                         f"{limits.MAX_SERIES_ORDER} at most (limit symclosure.limits.MAX_SERIES_ORDER)")
+    check_smooth(system, system.name or "constraint system")
     M = system.matrix()
     first = certify(sympy.Matrix(M), columns=system.columns, rows=system.names, method=method)
     if isinstance(first, Undecided):
