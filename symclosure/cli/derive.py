@@ -17,6 +17,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from symclosure.latex.derivation import derive_command
+    from symclosure.latex.document import derive_command
 
     return derive_command(args)
