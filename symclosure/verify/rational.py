@@ -277,6 +277,9 @@ def check_report(matrix, report: dict) -> CheckResult:
                 checked.append("free cone: lineality spans ker M; every ray lies in C")
     except _Fail as exc:
         return CheckResult(False, (str(exc),), tuple(checked))
+    except (TypeError, AttributeError, KeyError, IndexError, ValueError, ZeroDivisionError) as exc:
+        # Last resort: a malformed field the checks above did not name; never an exception.
+        return CheckResult(False, (f"malformed report ({type(exc).__name__}: {echo(str(exc))})",), tuple(checked))
     return CheckResult(True, (), tuple(checked))
 
 
@@ -290,6 +293,9 @@ def _zero_combination(Mi, d, lam, g):
 def _check_free_cone(Mi, g, cone):
     if not isinstance(cone, dict):
         raise _Fail("free_cone must be an object")
+    for key in ("lineality", "rays"):
+        if cone.get(key) is not None and not isinstance(cone[key], list):
+            raise _Fail(f"free_cone.{key} must be a list of vectors")
     lin = [_vector(v, g, f"lineality[{k}]") for k, v in enumerate(cone.get("lineality") or [])]
     rays = [_vector(v, g, f"rays[{k}]") for k, v in enumerate(cone.get("rays") or [])]
     for k, v in enumerate(lin):

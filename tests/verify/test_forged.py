@@ -134,6 +134,7 @@ def _matrix(name):
     ("eq41", lambda r: r["certificate"].update(motion=["1", "1", "1"]), "has no motion"),
     ("eq47", lambda r: r["certificate"].update(pivot_columns=[0]), "pivot_columns"),
     ("eq47", lambda r: r.update(columns=["a"]), "columns must be"),
+    ("eq47", lambda r: r["free_cone"].update(lineality=True), "free_cone.lineality must be a list"),  # found by fuzzing
     ("irrational_eq55", lambda r: r.update(g=True), "g = True"),
     ("irrational_eq55", lambda r: r["scaling"].update(rows=["-1", "2", "2"]), "scaling.rows[0]"),
     ("irrational_rectangle_154", lambda r: r.update(free_cone={"lineality": [], "rays": []}), "no free cone"),
