@@ -52,12 +52,11 @@ from fractions import Fraction
 from functools import lru_cache
 
 import numpy as np
-import scipy.linalg
 import sympy
 from flint import arb, arb_mat
 
 from symclosure.errors import NotAlgebraicError
-from symclosure.core.propose import propose_split
+from symclosure.core.propose import pivot_rows, propose_split
 from symclosure.core.rational import exact_split, rational_pieces
 from symclosure.exact import interval
 from symclosure.exact.linalg import primitive
@@ -641,8 +640,7 @@ def _pivots(A: np.ndarray, k: int) -> list[int]:
     """k well-conditioned row indices of A (column-pivoted QR of the equilibrated A^T): a proposal only."""
     if k == 0:
         return []
-    _q, _r, p = scipy.linalg.qr(equilibrate(A)[0].T, pivoting=True)
-    return sorted(int(i) for i in p[:k])
+    return sorted(pivot_rows(equilibrate(A)[0], k))
 
 
 def _rank_proposal(A: np.ndarray) -> int:

@@ -26,12 +26,11 @@ from fractions import Fraction
 from math import lcm
 
 import numpy as np
-import scipy.linalg
 
 from symclosure.core import cone
 from symclosure.exact import linalg
 from symclosure.core.certificate import FreeCone, Verdict
-from symclosure.core.propose import propose_split
+from symclosure.core.propose import pivot_columns, pivot_rows, propose_split
 
 __all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "exact_split", "rational_pieces"]
 
@@ -41,11 +40,26 @@ REDUCED = "float proposal on a reduced basis (HiGHS), exact check"
 EXACT_LP = "exact LP (cdd.gmp)"
 
 
-def _round(values: np.ndarray, bits: int = 40) -> list[Fraction] | None:
-    """Short rationals near positive-scaled float values (a proposal; checked later)."""
+_BITS = (4, 10, 20, 40, None)  # short rationals first (readable certificates), then the floats' exact values
+
+
+def _round(values: np.ndarray, bits: int | None = 40) -> list[Fraction] | None:
+    """Short rationals near positive-scaled float values, or (``bits=None``) their exact binary values.
+
+    A proposal only; it is checked later. The short rationals are relative to
+    the largest value, so values below about ``2**-bits`` of it become 0; the
+    exact values keep every nonzero float nonzero (weights spanning 1e15 do occur).
+
+    >>> _round(np.array([1.0, 0.5, 1e-20]), 10)
+    [Fraction(1, 1), Fraction(1, 2), Fraction(0, 1)]
+    >>> _round(np.array([1.0, 0.5, 2.0**-70]), None)
+    [Fraction(1, 1), Fraction(1, 2), Fraction(1, 1180591620717411303424)]
+    """
     scale = np.max(np.abs(values)) if len(values) else 1.0
     if not np.all(np.isfinite(values)) or scale == 0:
         return None
+    if bits is None:
+        return [Fraction(float(x)) for x in values]  # exact: Fraction(float) has no rounding
     return [Fraction(float(x)).limit_denominator(1 << bits) for x in values / scale]
 
 
@@ -70,10 +84,8 @@ def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], lis
     rows = [M[i] for i in E]
     r = linalg.rank(rows, g)
     if r:
-        _, _, piv_rows = scipy.linalg.qr(A[E].T, pivoting=True, mode="economic")
-        B = sorted(E[k] for k in piv_rows[:r])
-        _, _, piv_cols = scipy.linalg.qr(A[B], pivoting=True, mode="economic")
-        J = sorted(int(j) for j in piv_cols[:r])
+        B = sorted(E[k] for k in pivot_rows(A[E], r))
+        J = sorted(pivot_columns(A[B], r))
         if linalg.rank([[M[i][j] for j in J] for i in B], r) == r:
             return B, J
     B, J = linalg.pivot_basis(rows, g)
@@ -83,9 +95,10 @@ def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], lis
 def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
     """Weights on E: proposed (rounded, > 0) on E - B, solved exactly on B; None unless all > 0.
 
-    Short rationals are tried first, for readable certificates.
+    Short rationals are tried first, for readable certificates; then the floats'
+    exact values, so that no small proposed weight is flushed to 0.
     """
-    for bits in (4, 10, 20, 40):
+    for bits in _BITS:
         if others:
             vals = _round(proposed[others], bits)
             if vals is None or any(x <= 0 for x in vals):
@@ -106,9 +119,9 @@ def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict |
 
 def _complete_motion(M, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
     """A motion: proposed (rounded) off J, solved exactly on J so that M_E w = 0;
-    None unless M_i w > 0 on every row off E. Short rationals are tried first."""
+    None unless M_i w > 0 on every row off E. Short rationals are tried first, then the floats' exact values."""
     free = [j for j in range(g) if j not in J]
-    for bits in (4, 10, 20, 40):
+    for bits in _BITS:
         vals = _round(proposed[free], bits) if free else []
         if vals is None:
             return None

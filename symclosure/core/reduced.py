@@ -16,9 +16,8 @@ from fractions import Fraction
 
 import flint
 import numpy as np
-import scipy.linalg
 
-from symclosure.core.propose import propose_split
+from symclosure.core.propose import pivot_columns, propose_split
 from symclosure.exact import linalg
 
 __all__ = ["reduced_basis", "reduced_split"]
@@ -37,8 +36,7 @@ def _sub(Mz, rows, cols):
 
 def _piv(A, r):
     """Columns of A (float) chosen by QR with column pivoting: r of them."""
-    _, _, p = scipy.linalg.qr(A, pivoting=True, mode="economic")
-    return [int(i) for i in p[:r]]
+    return pivot_columns(A, min(r, A.shape[1]))
 
 
 def reduced_basis(M, Mz, g, sweeps=6):
