@@ -166,3 +166,9 @@ def test_wrong_kind_of_report_is_a_usage_error(tmp_path, capsys):
     assert "a first-order report" in capsys.readouterr().err
     assert _cli(tmp_path, _report("fig3d"), "--matrix", str(MATRICES / "eq47.json")) == 2
     assert "an order-2 report" in capsys.readouterr().err
+
+
+def test_a_planar_body_file_says_it_uses_the_derivation_code(tmp_path, capsys):
+    assert _cli(tmp_path, _report("fig2b"), "--system", str(SECOND / "fig2b.toml")) == 0
+    out = capsys.readouterr().out
+    assert "verified: form-closed" in out and "derivation code" in out and "not from the independent verifier" in out
