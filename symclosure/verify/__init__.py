@@ -2,12 +2,17 @@
 
 It shares no code with the rest of symclosure: it imports only the standard
 library and, for irrational matrices and order 2, sympy, python-flint and
-mpmath (``tests/verify/test_independence.py`` enforces this). Its modules:
+mpmath (``tests/test_architecture.py`` enforces this). Its modules:
 
 * :mod:`.rational` — first-order reports on rational M (fractions only);
 * :mod:`.irrational` — first-order reports on irrational M (Arb balls, exact zero tests);
 * :mod:`.order2` — second-order reports;
+* :mod:`.fields` — every field of a first-order report checked or refused;
+* :mod:`.inputs` — its own readers of reports, matrix files and constraint-system files;
+* :mod:`.expressions` — its own bounded reader of exact expressions;
 * :mod:`.result` — :class:`CheckResult`.
+
+What it trusts, what it does not, and its limits: ``docs/threat_model.rst``.
 
 Names are loaded on first use, so checking a rational report imports no sympy.
 """
