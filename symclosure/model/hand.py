@@ -28,7 +28,9 @@ The matrix is derived once, symbolically in the configuration, and compiled
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Mapping
 
 import sympy
@@ -36,7 +38,7 @@ import sympy
 from symclosure.errors import InputError
 from symclosure.model.contacts import Contact
 from symclosure.model.evaluate import CompiledMatrix
-from symclosure.model.fingers import Finger, finger_jacobian, phalanx_point
+from symclosure.model.fingers import Finger, finger_jacobian, phalanx_frames, phalanx_point
 from symclosure.model.objects import GraspedObject, contact_row, pose_symbols
 from symclosure.model.quantities import Angle, angle, exact_expr
 from symclosure.model.transmission import (
@@ -115,21 +117,29 @@ class Grasp:
     object : GraspedObject
     hand : Hand
     contacts : tuple of Contact
+        Contacts placed by hand (a location k on a phalanx, or a palm point).
     name : str
+    pairings : tuple of ContactPairing
+        Contacts given by geometry (a pad and a feature of the object's shape,
+        :mod:`symclosure.model.geometry`); the object then needs a shape.
     """
 
     object: GraspedObject
     hand: Hand
     contacts: tuple
     name: str = "grasp"
+    pairings: tuple = ()
 
     def __post_init__(self):
+        from symclosure.model.geometry import ContactPairing
+
         contacts = tuple(self.contacts)
+        pairings = tuple(self.pairings)
         fingers = {f.name: f for f in self.hand.fingers}
         seen = {}
         names = set()
-        for c in contacts:
-            if not isinstance(c, Contact):
+        for c in contacts + pairings:
+            if not isinstance(c, (Contact, ContactPairing)):
                 raise InputError(f"grasp {self.name}: contact {c!r} is not a Contact")
             if c.name in names:
                 raise InputError(f"grasp {self.name}: two contacts are named {c.name!r}")
@@ -138,29 +148,88 @@ class Grasp:
                 continue
             if c.finger not in fingers:
                 raise InputError(f"contact {c.name}: unknown finger {c.finger!r}; the fingers are {', '.join(fingers)}")
-            if c.phalanx > fingers[c.finger].n:
-                raise InputError(f"contact {c.name}: finger {c.finger} has {fingers[c.finger].n} phalanges, "
-                                 f"not {c.phalanx}")
+            f = fingers[c.finger]
+            if c.phalanx > f.n:
+                raise InputError(f"contact {c.name}: finger {c.finger} has {f.n} phalanges, not {c.phalanx}")
             key = (c.finger, c.phalanx)
             if key in seen:
                 raise InputError(f"contact {c.name}: phalanx {c.phalanx} of finger {c.finger} already makes contact "
                                  f"{seen[key]}; a phalanx makes at most one contact (§III.B.1)")
             seen[key] = c.name
-        if not contacts:
+            length = f.lengths[c.phalanx - 1]
+            if isinstance(c, ContactPairing):
+                if not length.free_symbols:
+                    c.pad.check_inside(length, f"contact {c.name}: pad {c.pad.name} of {c.finger}, phalanx {c.phalanx}")
+            else:
+                _check_location(c, f, length)
+        if not contacts and not pairings:
             raise InputError(f"grasp {self.name}: no contacts")
+        if pairings and self.object.shape is None:
+            raise InputError(f"grasp {self.name}: contact {pairings[0].name} names a pad and a feature, but the "
+                             f"object has no shape; give [object] shape = {{ kind = ... }}")
         object.__setattr__(self, "contacts", contacts)
+        object.__setattr__(self, "pairings", pairings)
 
     def phalanx_contact(self, finger: str, phalanx: int) -> Contact | None:
+        """The contact placed by hand on a phalanx (None if it has none, or a geometric one)."""
         for c in self.contacts:
             if c.finger == finger and c.phalanx == phalanx:
                 return c
         return None
 
+    def phalanx_pairing(self, finger: str, phalanx: int):
+        """The geometric contact on a phalanx, or None."""
+        for c in self.pairings:
+            if c.finger == finger and c.phalanx == phalanx:
+                return c
+        return None
+
+    @cached_property
+    def contact_functions(self) -> dict:
+        """The exact gap functions of the geometric contacts, by name (:func:`~symclosure.model.geometry.contact_functions`)."""
+        from symclosure.model.geometry import contact_functions
+
+        fingers = {f.name: f for f in self.hand.fingers}
+        out = {}
+        for c in self.pairings:
+            frame = None
+            if not c.on_palm:
+                frame = phalanx_frames(fingers[c.finger])[c.phalanx - 1]
+            out[c.name] = contact_functions(self.object.shape, c, self.object.motions, frame)
+        return out
+
+    def contact_gradient(self, name: str):
+        """(object part, joint part) of the gradient of a geometric contact's gap at zero displacement."""
+        from symclosure.model.geometry import displacement_symbols
+
+        phi = self.contact_functions[name].phi
+        disp = displacement_symbols(self.object.motions)
+        zero = {d: 0 for d in disp.values()}
+        obj = [sympy.diff(phi, disp[m]).xreplace(zero) for m in self.object.motions]
+        joints = [sympy.diff(phi, sympy.Symbol(j, real=True)).xreplace(zero) for j in self.hand.joints]
+        return obj, joints
+
+
+def _check_location(c: Contact, f: Finger, length) -> None:
+    """0 <= k <= l for a contact placed by hand (issue 11: k = 5 on a phalanx of 3, k = -2)."""
+    from symclosure.exact.sign import sign
+
+    k = c.location
+    if k.free_symbols or length.free_symbols:
+        return
+    where = f"contact {c.name}"
+    if sign(k, where) < 0:
+        raise InputError(f"{where}: location k = {k} on phalanx {c.phalanx} of finger {f.name}; expected "
+                         f"0 <= k <= l = {length} (k is measured from the joint along the phalanx)")
+    if sign(k - length, where) > 0:
+        raise InputError(f"{where}: location k = {k} is beyond the end of phalanx {c.phalanx} of finger {f.name} "
+                         f"(length {length}); expected 0 <= k <= {length}")
+
 
 def _phalanges(grasp: Grasp):
     for f in grasp.hand.fingers:
         for i in range(1, f.n + 1):
-            yield f, i, grasp.phalanx_contact(f.name, i)
+            yield f, i, grasp.phalanx_contact(f.name, i) or grasp.phalanx_pairing(f.name, i)
 
 
 def projection_matrix(grasp: Grasp) -> sympy.Matrix:
@@ -171,6 +240,9 @@ def projection_matrix(grasp: Grasp) -> sympy.Matrix:
     """
     rows = []
     for f, i, c in _phalanges(grasp):
+        if c is not None and not isinstance(c, Contact):  # geometric: the gradient of the gap (eq. 6)
+            rows.append(sympy.Matrix([grasp.contact_gradient(c.name)[0]]))
+            continue
         if c is None:
             p, n = phalanx_point(f, i, sympy.Symbol(f"k_{i}_{f.name}", real=True))
         else:
@@ -182,14 +254,23 @@ def projection_matrix(grasp: Grasp) -> sympy.Matrix:
 def hand_jacobian(grasp: Grasp) -> sympy.Matrix:
     r"""The hand Jacobian :math:`\mathbf J = \mathrm{diag}(J_1, \dots, J_m)` (eq. 15-16)."""
     blocks = []
+    joints = grasp.hand.joints
     for f in grasp.hand.fingers:
         cs = [grasp.phalanx_contact(f.name, i) for i in range(1, f.n + 1)]
-        blocks.append(finger_jacobian(
+        J = finger_jacobian(
             f,
             locations=[None if c is None else c.location for c in cs],
             normals=[None if c is None else c.normal for c in cs],
             offsets=[0 if c is None else c.offset for c in cs],
-        ))
+        )
+        cols = [joints.index(j.name) for j in f.joints]
+        for i in range(1, f.n + 1):
+            g = grasp.phalanx_pairing(f.name, i)
+            if g is not None:  # geometric: J row = -(d phi / d theta) (eq. 11, 34)
+                grad = grasp.contact_gradient(g.name)[1]
+                for a, col in enumerate(cols):
+                    J[i - 1, a] = -grad[col]
+        blocks.append(J)
     return sympy.diag(*blocks)
 
 
@@ -206,6 +287,7 @@ def selection_matrix(grasp: Grasp) -> sympy.Matrix:
 def palm_rows(grasp: Grasp) -> sympy.Matrix:
     r"""The palm rows :math:`\hat n_p^T` (eq. 35), one per palm contact."""
     rows = [contact_row(grasp.object, c.point, c.normal) for c in grasp.contacts if c.on_palm]
+    rows += [sympy.Matrix([grasp.contact_gradient(c.name)[0]]) for c in grasp.pairings if c.on_palm]
     return sympy.Matrix.vstack(*rows) if rows else sympy.zeros(0, grasp.object.d)
 
 
@@ -245,6 +327,10 @@ class GraspMatrix:
     hand_class: HandClass
     evaluator: CompiledMatrix = field(repr=False, compare=False)
     closure_evaluator: CompiledMatrix = field(repr=False, compare=False)
+    check_evaluator: CompiledMatrix | None = field(default=None, repr=False, compare=False)
+    check_labels: tuple = ()
+    solver: object = field(default=None, repr=False, compare=False)
+    path: str = ""
 
     @property
     def g(self) -> int:
@@ -274,6 +360,7 @@ class GraspMatrix:
             s = key if isinstance(key, sympy.Symbol) else self.symbol(str(key))
             where = f"configuration: {s}"
             if s in self.angles:
+                _refuse_bare_angle(value, where)
                 v = angle(value, where)
             else:
                 v = exact_expr(value, where)
@@ -287,6 +374,10 @@ class GraspMatrix:
             if not expr.is_real:
                 raise InputError(f"{where} = {expr}: expected a real number")
             out[s] = v
+        for m in pose_symbols().values():  # the object pose: 0 unless given
+            out.setdefault(m, sympy.Integer(0))
+        if self.solver is not None:  # loop closure: the crank angles from the joints
+            out.update(self.solver(out))
         needed = set(self.evaluator_symbols())
         missing = [str(s) for s in self.angles + self.coordinates if s in needed and s not in out]
         if missing:
@@ -296,8 +387,18 @@ class GraspMatrix:
         return out
 
     def evaluator_symbols(self) -> set:
-        """The configuration symbols that M or a loop closure depends on."""
-        return set(self.evaluator.used) | set(self.closure_evaluator.used)
+        """The configuration symbols that M, a loop closure or a contact check depends on."""
+        out = set(self.evaluator.used) | set(self.closure_evaluator.used)
+        return out | (set(self.check_evaluator.used) if self.check_evaluator is not None else set())
+
+    def check_contacts(self, vals) -> None:
+        """Prove every geometric contact at exact values (gap 0, on its feature and pad), or raise."""
+        if self.check_evaluator is None:
+            return
+        from symclosure.model.geometry import check_contacts
+
+        E = self.check_evaluator.exact(vals)
+        check_contacts(None, [E[i, 0] for i in range(E.rows)], self.check_labels)
 
     def _check_closures(self, vals) -> None:
         if not self.closures:
@@ -317,13 +418,36 @@ class GraspMatrix:
         """M at a configuration as rows of Fractions, or None if M is irrational there."""
         vals = self.values(configuration)
         self._check_closures(vals)
+        self.check_contacts(vals)
         return self.evaluator.rational(vals)
 
     def at(self, configuration: Mapping) -> sympy.Matrix:
         """M at a configuration, exactly (a sympy Matrix, rational or algebraic)."""
         vals = self.values(configuration)
         self._check_closures(vals)
+        self.check_contacts(vals)
         return self.evaluator.exact(vals)
+
+
+_BARE = re.compile(r"\s*[+-]?(\d+(\.\d*)?|\.\d+)(\s*/\s*\d+)?\s*")
+
+
+def _refuse_bare_angle(value, where: str) -> None:
+    """Issue 12, item 5: an angle written as a bare number has no unit; refuse it (0 excepted)."""
+    import decimal
+    from fractions import Fraction
+
+    text = None
+    if isinstance(value, str) and _BARE.fullmatch(value):
+        text = value.strip()
+    elif isinstance(value, (int, Fraction, decimal.Decimal)) and not isinstance(value, bool):
+        text = str(value)
+    elif isinstance(value, sympy.Rational):
+        text = str(value)
+    if text is None or sympy.Rational(sympy.nsimplify(text) if "." in text else text) == 0:
+        return
+    raise InputError(f"{where} = {text}: an angle needs a unit; write \"{text} deg\" or \"{text} rad\" "
+                     f"(or an expression in pi such as \"pi/6\", or \"tan_half:1/3\")")
 
 
 def constraint_matrix(grasp: Grasp) -> GraspMatrix:
@@ -375,7 +499,7 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
     for f, i, c in _phalanges(grasp):
         if c is not None:
             rows.append(f"contact {c.name} ({f.name}, phalanx {i})")
-    rows += knames + lnames + [f"palm contact {c.name}" for c in grasp.contacts if c.on_palm]
+    rows += knames + lnames + [f"palm contact {c.name}" for c in grasp.contacts + grasp.pairings if c.on_palm]
     columns = tuple(obj.motions) + hand.joints
     pose = pose_symbols()
     angles = [j.symbol for f in hand.fingers for j in f.joints if j.kind == "revolute"]
@@ -389,7 +513,24 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
     if extra:
         raise InputError(f"grasp {grasp.name}: M depends on {', '.join(map(str, extra))}, which are not joints, "
                          f"object pose or transmission coordinates")
+    labels, checks = [], []
+    for c in grasp.pairings:
+        cf = grasp.contact_functions[c.name]
+        for kind, items in (("eq", cf.equalities), ("ge", cf.inequalities)):
+            for text, e in items:
+                labels.append((c.name, kind, text))
+                checks.append(e)
+    if checks:
+        from symclosure.model.geometry import displacement_symbols
+
+        zero = {d: 0 for d in displacement_symbols(obj.motions).values()}
+        checks = [e.xreplace(zero) for e in checks]
+        extra = sorted(set().union(*[e.free_symbols for e in checks]) - known, key=str)
+        if extra:
+            raise InputError(f"grasp {grasp.name}: the contacts depend on {', '.join(map(str, extra))}, which are "
+                             f"not joints or object pose coordinates")
     ev = CompiledMatrix(M, angles, others)
+    chk = CompiledMatrix(sympy.Matrix([[e] for e in checks]), angles, others) if checks else None
     cev = CompiledMatrix(sympy.Matrix([[F] for _, F in closures]) if closures else sympy.zeros(0, 1), angles, others)
     return GraspMatrix(
         matrix=sympy.ImmutableMatrix(M), columns=columns, rows=tuple(rows),
@@ -397,4 +538,5 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
         K=sympy.ImmutableMatrix(K), L=sympy.ImmutableMatrix(L), palm=sympy.ImmutableMatrix(Np),
         angles=tuple(angles), coordinates=tuple(others), closures=closures,
         notes=tuple(knotes + lnotes), hand_class=hand_class(G), evaluator=ev, closure_evaluator=cev,
+        check_evaluator=chk, check_labels=tuple(labels),
     )

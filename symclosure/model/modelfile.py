@@ -175,7 +175,7 @@ def loads(text: str, path: str = "<string>") -> Model:
     source = r.string(meta.get("source", ""), "model.source")
 
     # object
-    o = r.table(data["object"], "object", {"motions", "name"}, {"motions"})
+    o = r.table(data["object"], "object", {"motions", "name", "shape"}, {"motions"})
     motions = o["motions"]
     if isinstance(motions, str):
         if motions not in ("planar", "spatial"):
@@ -185,8 +185,10 @@ def loads(text: str, path: str = "<string>") -> Model:
     else:
         motions = tuple(r.string(m, f"object.motions[{i}]", SPATIAL_MOTIONS)
                         for i, m in enumerate(r.array(motions, "object.motions")))
+    oname = r.string(o.get("name", "object"), "object.name")
+    shape = _shape(r, o["shape"], oname) if "shape" in o else None
     try:
-        obj = GraspedObject(tuple(motions), r.string(o.get("name", "object"), "object.name"))
+        obj = GraspedObject(tuple(motions), oname, shape)
     except InputError as exc:
         raise InputError(f"{path}: {exc}") from None
 
@@ -198,7 +200,7 @@ def loads(text: str, path: str = "<string>") -> Model:
     joint_specs = []
     for i, f in enumerate(fingers_raw):
         key = f"fingers[{i}]"
-        r.table(f, key, {"name", "joints", "lengths", "base"}, {"name", "joints", "lengths"})
+        r.table(f, key, {"name", "joints", "lengths", "base", "pads"}, {"name", "joints", "lengths"})
         specs = []
         for j, js in enumerate(r.array(f["joints"], f"{key}.joints")):
             jk = f"{key}.joints[{j}]"
@@ -251,13 +253,19 @@ def loads(text: str, path: str = "<string>") -> Model:
         except InputError as exc:
             raise r.err(key, str(exc)) from None
     by_name = {f.name: f for f in fingers}
+    pads = {}
+    for i, f in enumerate(fingers_raw):
+        pads[fingers[i].name] = _pads(r, f.get("pads", []), f"fingers[{i}].pads", fingers[i])
 
     # contacts
-    contacts = []
+    contacts, pairings = [], []
     for i, c in enumerate(r.array(data["contacts"], "contacts")):
         key = f"contacts[{i}]"
-        r.table(c, key, {"name", "finger", "phalanx", "location", "offset", "normal", "point", "palm"})
+        r.table(c, key, {"name", "finger", "phalanx", "location", "offset", "normal", "point", "palm", "pad", "feature"})
         cname = r.string(c.get("name", f"c{i + 1}"), f"{key}.name")
+        if "pad" in c or "feature" in c:
+            pairings.append(_pairing(r, c, key, cname, by_name, pads, shape))
+            continue
         palm = c.get("palm", "finger" not in c)
         if not isinstance(palm, bool):
             raise r.err(f"{key}.palm", f"expected true or false, got {_kind(palm)}")
@@ -336,7 +344,7 @@ def loads(text: str, path: str = "<string>") -> Model:
         ))
     try:
         hand = Hand(tuple(fingers), Transmission(tuple(members), tuple(links), tuple(drives), tuple(unis)), name)
-        grasp = Grasp(obj, hand, tuple(contacts), name)
+        grasp = Grasp(obj, hand, tuple(contacts), name, tuple(pairings))
     except InputError as exc:
         raise InputError(f"{path}: {exc}") from None
 
@@ -350,6 +358,116 @@ def loads(text: str, path: str = "<string>") -> Model:
             raise r.err(f"configuration.{k}", f"expected an exact value such as 0, \"1/2\" or \"30 deg\", got {_kind(v)}")
     conf = {k: (str(v) if isinstance(v, decimal.Decimal) else v) for k, v in conf.items()}
     return Model(grasp, conf, name, source, path)
+
+
+def _shape(r: _Reader, value, name: str):
+    """[object] shape = { kind = ..., ... } (docs/geometry.rst)."""
+    from symclosure.model import shapes
+
+    t = r.table(value, "object.shape", {"kind"} | {k for _, req, opt in shapes.SHAPE_KINDS.values() for k in req | opt},
+                {"kind"})
+    kind = r.string(t["kind"], "object.shape.kind", tuple(shapes.SHAPE_KINDS))
+    cls, req, opt = shapes.SHAPE_KINDS[kind]
+    r.table(t, f"object.shape ({kind})", {"kind"} | req | opt, req)
+    kw = {k: (str(v) if isinstance(v, decimal.Decimal) else v) for k, v in t.items() if k != "kind"}
+    kw = {k: ([str(x) if isinstance(x, decimal.Decimal) else x for x in v] if isinstance(v, list) else v)
+          for k, v in kw.items()}
+    if "vertices" in kw:
+        kw["vertices"] = [[str(x) if isinstance(x, decimal.Decimal) else x for x in v] if isinstance(v, list) else v
+                          for v in r.array(kw["vertices"], "object.shape.vertices")]
+    try:
+        return cls(name=name, **kw)
+    except InputError as exc:
+        raise InputError(f"{r.path}: {exc}") from None
+
+
+def _dec(v):
+    if isinstance(v, decimal.Decimal):
+        return str(v)
+    if isinstance(v, list):
+        return [_dec(x) for x in v]
+    return v
+
+
+def _pads(r: _Reader, value, key: str, finger) -> dict:
+    """[[fingers]] pads = [{ name, phalanx, kind = "flat" | "rounded" | "point", ... }] (phalanx frame)."""
+    from symclosure.model import shapes
+
+    out = {}
+    for j, p in enumerate(r.array(value, key)):
+        pk = f"{key}[{j}]"
+        r.table(p, pk, {"name", "phalanx", "kind", "from", "to", "center", "radius", "point"}, {"name", "phalanx", "kind"})
+        pname = _name(r, p["name"], f"{pk}.name")
+        if pname in out:
+            raise r.err(f"{pk}.name", f"pad {pname!r} is defined twice on finger {finger.name}")
+        ph = p["phalanx"]
+        if isinstance(ph, bool) or not isinstance(ph, int) or not 1 <= ph <= finger.n:
+            raise r.err(f"{pk}.phalanx", f"{ph!r}; expected a phalanx number 1..{finger.n} of finger {finger.name}")
+        kind = r.string(p["kind"], f"{pk}.kind", ("flat", "rounded", "point"))
+        need = {"flat": {"from", "to"}, "rounded": {"center", "radius"}, "point": {"point"}}[kind]
+        r.table(p, f"{pk} ({kind} pad)", {"name", "phalanx", "kind"} | need, need | {"name", "phalanx", "kind"})
+        try:
+            if kind == "flat":
+                pad = shapes.FlatPad(_dec(p["from"]), _dec(p["to"]), pname)
+            elif kind == "rounded":
+                pad = shapes.RoundedPad(_dec(p["center"]), _dec(p["radius"]), pname)
+            else:
+                pad = shapes.PointTip(_dec(p["point"]), pname)
+            length = finger.lengths[ph - 1]
+            if not length.free_symbols:
+                pad.check_inside(length, f"pad {pname} of finger {finger.name}, phalanx {ph}")
+        except InputError as exc:
+            raise r.err(pk, str(exc)) from None
+        out[pname] = (ph, pad)
+    return out
+
+
+def _pairing(r: _Reader, c: dict, key: str, cname: str, fingers: dict, pads: dict, shape):
+    """A contact given by geometry: a pad and a feature of the object's shape."""
+    from symclosure.model.geometry import ContactPairing, PalmPad
+
+    for k in ("location", "offset"):
+        if k in c:
+            raise r.err(f"{key}.{k}", "a contact given by pad and feature is placed by the geometry; remove it")
+    if "feature" not in c:
+        raise r.err(key, "missing key 'feature' (e.g. \"edge 1\", \"surface\", \"face +x\")")
+    if shape is None:
+        raise r.err(key, "names a feature, but [object] has no shape; give shape = { kind = ... }")
+    feature = " ".join(r.string(c["feature"], f"{key}.feature").split())
+    palm = c.get("palm", False)
+    if palm is True:
+        if "finger" in c or "pad" in c:
+            raise r.err(key, "a palm contact has no finger or pad; give its point and normal in the palm frame")
+        for k in ("point", "normal"):
+            if k not in c:
+                raise r.err(key, f"missing key {k!r} (the palm's surface at the contact)")
+        n = r.vector(c["normal"], f"{key}.normal")
+        if all(x == 0 for x in n):
+            raise r.err(f"{key}.normal", "zero; expected a vector towards the object")
+        pad = PalmPad(r.vector(c["point"], f"{key}.point"), n)
+        pairing = ContactPairing(cname, None, None, pad, feature)
+    else:
+        for k in ("point", "normal"):
+            if k in c:
+                raise r.err(f"{key}.{k}", "a finger contact given by a pad takes its point and normal from the pad")
+        fname = r.string(c.get("finger"), f"{key}.finger", tuple(fingers)) if "finger" in c else None
+        if fname is None:
+            raise r.err(key, "missing key 'finger' (the finger whose pad makes the contact)")
+        pname = r.string(c.get("pad"), f"{key}.pad") if "pad" in c else None
+        if pname is None:
+            raise r.err(key, "missing key 'pad' (a pad of the finger, [[fingers]] pads)")
+        if pname not in pads[fname]:
+            raise r.err(f"{key}.pad", f"{pname!r} is not a pad of finger {fname}; its pads are "
+                        f"{', '.join(pads[fname]) or '(none)'}")
+        ph, pad = pads[fname][pname]
+        if "phalanx" in c and c["phalanx"] != ph:
+            raise r.err(f"{key}.phalanx", f"{c['phalanx']!r}, but pad {pname} is on phalanx {ph}")
+        pairing = ContactPairing(cname, fname, ph, pad, feature)
+    try:
+        shape.feature(feature, f"contact {cname}: feature")
+    except InputError as exc:
+        raise r.err(key, str(exc)) from None
+    return pairing
 
 
 def _four_bar(r: _Reader, fb: dict, key: str, fingers: dict, configuration: dict) -> FingerDrive:

@@ -62,6 +62,9 @@ class GraspedObject:
         columns of :math:`\\dot u` in M, in this order.
     name : str
         A label for reports.
+    shape : optional
+        Its shape (:mod:`symclosure.model.shapes`), in the object frame (the
+        palm frame at zero pose); needed by contacts given by geometry.
 
     >>> GraspedObject(("u_x",)).d
     1
@@ -73,6 +76,7 @@ class GraspedObject:
 
     motions: tuple[str, ...] = SPATIAL_MOTIONS
     name: str = "object"
+    shape: object = None
 
     def __post_init__(self):
         motions = tuple(self.motions) if not isinstance(self.motions, str) else (self.motions,)

@@ -38,7 +38,8 @@ def grasps(draw):
         for i, j in enumerate(f.joints):
             conf[j.name] = Angle.from_tan_half(draw(tans))
             if draw(st.booleans()):
-                contacts.append(Contact(f"c{k}{i}", f.name, i + 1, draw(rationals),
+                k_i = f.lengths[i] * draw(st.fractions(min_value=0, max_value=1, max_denominator=4))  # 0 <= k <= l
+                contacts.append(Contact(f"c{k}{i}", f.name, i + 1, k_i,
                                         normal=(draw(tans), draw(st.sampled_from([1, -1])), 0)))
         if draw(st.booleans()):  # a differential finger input with a unidirectional mechanism (eq. 27)
             a = f"a{k}"
