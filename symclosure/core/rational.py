@@ -27,7 +27,6 @@ from math import lcm
 
 import numpy as np
 
-from symclosure.core import cone
 from symclosure.exact import linalg
 from symclosure.core.certificate import FreeCone, Verdict
 from symclosure.core.propose import pivot_columns, pivot_rows, propose_split
@@ -179,6 +178,8 @@ def _exact_from_proposal(M, g: int):
 
 def exact_split(M, g: int):
     """(E, weights, motion) from cdd.gmp's exact LP alone (M rational)."""
+    from symclosure.core import cone  # cdd.gmp: loaded only when needed (start-up, issue 10)
+
     return cone.split(M, g)
 
 
@@ -227,6 +228,8 @@ def _free_cone(M, g: int, E, lineality: list[Vector]) -> FreeCone:
     if not rest:
         return FreeCone(lineality=tuple(lineality), rays=())
     reduced = [[_dot(M[i], z) for z in Z] for i in rest]
+    from symclosure.core import cone  # cdd.gmp: loaded only when needed (start-up, issue 10)
+
     _lin, rays = cone.cone_generators(reduced, len(Z))
     back = [linalg.primitive([sum((c * z[j] for c, z in zip(ray, Z)), Fraction(0)) for j in range(g)]) for ray in rays]
     return FreeCone(lineality=tuple(lineality), rays=tuple(back))

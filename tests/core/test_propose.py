@@ -177,3 +177,16 @@ def test_the_rational_path_imports_neither_scipy_nor_sympy():
             "print(sorted({m.split('.')[0] for m in sys.modules} & {'scipy', 'sympy'}))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def test_without_highspy_scipy_linprog_proposes_the_same(monkeypatch):
+    """The fallback when highspy is not installed: the same LP through scipy's copy of HiGHS."""
+    import symclosure.core.propose as propose
+
+    A = np.array([[1.0, -1, 0], [-1, 0, 1], [0, 1, -1], [1, 0, 0]])  # eq. 47 and a strict row
+    with_highspy = propose_split(A)
+    monkeypatch.setattr(propose, "highspy", None)
+    without = propose_split(A)
+    assert without.equalities == with_highspy.equalities == frozenset({0, 1, 2})
+    assert A[3] @ without.motion > 1 - 1e-7 and np.allclose(A[:3] @ without.motion, 0)
+    assert np.allclose(without.weights, with_highspy.weights) and np.allclose(without.weights[:3] @ A[:3], 0)
