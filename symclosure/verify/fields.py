@@ -5,7 +5,7 @@ not an int equal to M's shape (``true`` is not 1), an ``order`` other than 1,
 names of the wrong length or type, free text that is not text, a
 ``free_cone`` on a form-closed or not-form-closed report, and certificate
 entries that the verdict does not use. The evidence itself (motion, weights,
-basis rows, free cone) is checked by :mod:`.rational` and :mod:`.irrational`.
+basis rows, free cone) is checked by :mod:`symclosure.verify.rational` and :mod:`symclosure.verify.irrational`.
 
 >>> check_fields({"verdict": "form-closed", "g": True, "certificate": {}}, 2, 1)
 'report says g = True; expected the integer 1 (the columns of M)'
@@ -60,7 +60,7 @@ def check_fields(report: dict, n: int, g: int) -> str | None:
             return f"the certificate has the unknown key {echo(unknown[0])}; expected only {', '.join(sorted(_CERT_KEYS))}"
         verdict = report.get("verdict")
         unused = {"form-closed": ("motion",), "not-form-closed": ("weights", "basis_rows", "pivot_columns")}
-        for key in unused.get(verdict, ()):
+        for key in unused.get(verdict, ()) if isinstance(verdict, str) else ():  # a bad verdict is named later
             if cert.get(key) is not None:
                 return f"a {verdict} certificate has no {key}"
         if report.get("path", "rational") == "rational" and cert.get("pivot_columns") is not None:
