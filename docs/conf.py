@@ -10,3 +10,7 @@ autodoc_member_order = "bysource"
 exclude_patterns = ["_build"]
 html_theme = "alabaster"
 nitpicky = False
+# numpydoc type names such as "matrix" are prose, not cross-references to one of several attributes
+suppress_warnings = ["ref.python"]
+# "Attributes" sections as fields of the class, so that autodoc's members do not describe them twice
+napoleon_use_ivar = True

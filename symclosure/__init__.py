@@ -21,9 +21,8 @@ is fast and ``symclosure --version`` imports no solver.
 
 from __future__ import annotations
 
-import importlib
-
 from symclosure import _legacy
+from symclosure._lazy import lazy_names
 
 __version__ = "0.2.0"
 
@@ -34,6 +33,7 @@ _HOMES = {
     "FreeCone": "symclosure.core.certificate",
     "Undecided": "symclosure.core.certificate",
     "Verdict": "symclosure.core.certificate",
+    "Terminated": "symclosure.errors",
     "certify": "symclosure.core.dispatch",
     "CheckResult": "symclosure.verify.result",
     "check_report": "symclosure.verify.rational",
@@ -53,14 +53,4 @@ __all__ = sorted(_HOMES)
 _legacy.install()
 
 
-def __getattr__(name: str):
-    home = _HOMES.get(name)
-    if home is None:
-        raise AttributeError(f"module 'symclosure' has no attribute {name!r}")
-    value = getattr(importlib.import_module(home), name)
-    globals()[name] = value  # later look-ups skip this function
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_HOMES))
+__getattr__, __dir__ = lazy_names(__name__, _HOMES, globals())

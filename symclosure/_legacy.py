@@ -8,7 +8,6 @@ warns with a :class:`DeprecationWarning` naming the new home.
 from __future__ import annotations
 
 import importlib
-import importlib.abc
 import importlib.util
 import sys
 import types
@@ -54,7 +53,9 @@ class _Alias(types.ModuleType):
         raise AttributeError(f"module {self.__name__!r} has no attribute {attr!r}")
 
 
-class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+class _Finder:
+    """A meta-path finder and loader of the aliases (the protocol, without importlib.abc's cost)."""
+
     def find_spec(self, fullname, path=None, target=None):
         if fullname not in ALIASES:
             return None

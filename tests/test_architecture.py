@@ -126,7 +126,7 @@ def _fresh_modules(code: str) -> list[str]:
 def test_importing_the_verifier_loads_no_solver(what):
     loaded = _fresh_modules(f"import {what}")
     ours = [m for m in loaded if m.startswith("symclosure") and not m.startswith("symclosure.verify")]
-    assert set(ours) <= {"symclosure", "symclosure._legacy"}, ours
+    assert set(ours) <= {"symclosure", "symclosure._legacy", "symclosure._lazy"}, ours  # the facade only
     heavy = [m for m in loaded if m.split(".")[0] in {"cdd", "scipy", "numpy", "networkx", "matplotlib"}]
     assert not heavy, heavy
 

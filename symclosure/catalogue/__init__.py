@@ -23,6 +23,7 @@ One concept per module:
 Only integers enter; what a source does not say is ``None`` ("unknown") and the
 audit says what it cannot decide and why.
 
+>>> from symclosure.catalogue import audit_catalogue, loads_catalogue
 >>> cat = loads_catalogue('''
 ... [catalogue]
 ... title = "Example"
@@ -43,22 +44,19 @@ audit says what it cannot decide and why.
 ('meets', 1)
 """
 
-from symclosure.catalogue.audit import CatalogueAudit, HandAudit, audit_catalogue
-from symclosure.catalogue.claims import ClaimCheck
-from symclosure.catalogue.render import FORMATS, audit_command, render
-from symclosure.catalogue.rule import RuleCheck
-from symclosure.catalogue.schema import (
-    CATALOGUE_DIR,
-    CLAIM_CHECKS,
-    MECHANISM_TYPES,
-    UNDERACTUATION_CLASSES,
-    Catalogue,
-    Claim,
-    Hand,
-    Mechanism,
-    load_catalogue,
-    loads_catalogue,
-)
+from symclosure._lazy import lazy_names
+
+# render is light and named like its module: bound eagerly, so the function, not the module, is
+# what `symclosure.catalogue.render` means.
+from symclosure.catalogue.render import FORMATS, audit_command, render  # noqa: E402
+
+_HOMES = {
+    "CatalogueAudit": "symclosure.catalogue.audit", "HandAudit": "symclosure.catalogue.audit",
+    "audit_catalogue": "symclosure.catalogue.audit", "ClaimCheck": "symclosure.catalogue.claims",
+    "RuleCheck": "symclosure.catalogue.rule",
+    **dict.fromkeys(["CATALOGUE_DIR", "CLAIM_CHECKS", "MECHANISM_TYPES", "UNDERACTUATION_CLASSES", "Catalogue",
+                     "Claim", "Hand", "Mechanism", "load_catalogue", "loads_catalogue"], "symclosure.catalogue.schema"),
+}
 
 __all__ = [
     "CATALOGUE_DIR",
@@ -80,3 +78,5 @@ __all__ = [
     "loads_catalogue",
     "render",
 ]
+
+__getattr__, __dir__ = lazy_names(__name__, _HOMES, globals())

@@ -1,7 +1,7 @@
 r"""Underactuated fingers driven through a chain of four-bar linkages (Fig. 7a).
 
 A planar finger of :math:`n` phalanges is closed by one actuator through
-:math:`n-1` four-bar linkages in series, as in the SARAH and MARS hands [1]_.
+:math:`n-1` four-bar linkages in series, as in the SARAH and MARS hands [1].
 This module derives, with sympy and from the geometry alone,
 
 * the loop-closure (position) equation of every stage,
@@ -59,10 +59,10 @@ coupler lengths that do.
 
 References
 ----------
-.. [1] T. Laliberté, L. Birglen, C. Gosselin, "Underactuation in robotic
-   grasping hands", 2002.
-.. [36] L. Birglen, C. Gosselin, "Kinetostatic analysis of underactuated
-   fingers", IEEE T-RA 20(2), 2004.
+* [1] T. Laliberté, L. Birglen, C. Gosselin, "Underactuation in robotic
+  grasping hands", 2002.
+* [36] L. Birglen, C. Gosselin, "Kinetostatic analysis of underactuated
+  fingers", IEEE T-RA 20(2), 2004.
 
 Examples
 --------
