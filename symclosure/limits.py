@@ -16,6 +16,7 @@ __all__ = [
     "MAX_INPUT_BYTES",
     "MAX_NESTING",
     "MAX_OPERATORS",
+    "MAX_PI_DENOMINATOR",
     "MAX_ROWS",
     "MAX_SERIES_ORDER",
     "MAX_STEP_DIGITS",
@@ -70,3 +71,7 @@ MAX_SERIES_ORDER = 32
 
 #: Most digits of the numerator or denominator of the neighbour-study step (``--step``).
 MAX_STEP_DIGITS = 30
+
+#: Largest denominator q of an angle p*pi/q in a matrix entry (``cos(2*pi/7)``). The independent
+#: verifier refuses larger ones (its own MAX_PI_DENOMINATOR), so certify refuses them first.
+MAX_PI_DENOMINATOR = 10**7

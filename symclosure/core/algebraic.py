@@ -55,7 +55,8 @@ import numpy as np
 import sympy
 from flint import arb, arb_mat
 
-from symclosure.errors import NotAlgebraicError
+from symclosure import limits
+from symclosure.errors import LimitError, NotAlgebraicError
 from symclosure.core.propose import pivot_rows, propose_split
 from symclosure.core.rational import exact_split, rational_pieces
 from symclosure.exact import interval
@@ -117,9 +118,22 @@ def _atoms(e, trig: set, radicals: set) -> None:
         q = pi_multiple(e.args[0])
         if q is None:
             raise NotAlgebraicError(str(e))
+        if q.denominator > limits.MAX_PI_DENOMINATOR:
+            raise LimitError(f"the angle of {_shown_expr(e)} has a denominator over the limit of "
+                             f"{limits.MAX_PI_DENOMINATOR:,} (symclosure.limits.MAX_PI_DENOMINATOR)")
         trig.add((q / 2).denominator)  # cos(q pi) = cos(2 pi (q/2)) lies in Q(zeta_n)^+
         return
     raise NotAlgebraicError(str(e))
+
+
+def _shown_expr(e) -> str:
+    text = str(e)
+    return text if len(text) <= 60 else text[:40] + f"... ({len(text)} characters)"
+
+
+def _shown(n: int) -> str:
+    text = str(n) if n.bit_length() < 200 else f"~2^{n.bit_length()}"
+    return text
 
 
 def field_degree(entries) -> int:
@@ -138,7 +152,12 @@ def field_degree(entries) -> int:
     degree = 1
     if trig:
         n = math.lcm(4, *trig)  # sines need i, i.e. 4 | n
-        degree = int(sympy.totient(n)) // 2
+        # phi(n) needs n's factors: past 64 bits (a 59-digit semiprime, say) factoring could take hours,
+        # so use phi(n) <= n, still an upper bound; such degrees only make exact zero tests exceed their limit.
+        degree = (int(sympy.totient(n)) if n.bit_length() <= 64 else n) // 2
+        if degree > MAX_ZERO_TEST_BITS:  # a zero test would need more bits than the limit: intervals only
+            raise NotAlgebraicError(f"its field's degree bound {_shown(degree)} exceeds MAX_ZERO_TEST_BITS = "
+                                    f"{MAX_ZERO_TEST_BITS}, so no exact zero test is possible")
     # Real q-th roots of one base generate the field of its lcm-th root (b^(1/q) = (b^(1/L))^(L/q)).
     roots: dict = {}
     for base, q in radicals:

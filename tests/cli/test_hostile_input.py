@@ -134,3 +134,12 @@ def test_output_piped_into_head_exits_as_sigpipe(argv):
     status = proc.wait(timeout=120)
     assert status in (0, 141), (status, err)  # 0 only if everything fitted in the pipe before it closed
     assert "Traceback" not in err and err == ""
+
+
+def test_an_angle_with_a_59_digit_denominator_is_refused_in_seconds(tmp_path, capsys):
+    """cos(2*pi/N), N a 59-digit semiprime: no factoring; refused by the limit the verifier shares (issue 11)."""
+    n = 1000000000000000000000000000057 * 100000000000000000000000000000067
+    f = tmp_path / "semi.json"
+    f.write_text(json.dumps({"M": [[f"cos(2*pi/{n})", "1"], ["-1", "-1"]]}))
+    err = _one_line_error(capsys, ["certify", str(f)], "symclosure.limits.MAX_PI_DENOMINATOR")
+    assert str(n) not in err
