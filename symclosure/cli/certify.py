@@ -59,7 +59,12 @@ def run(args) -> int:
         if args.at:
             raise InputError(f"{args.file}: --at applies to hand models (.toml), not to matrix files")
         src = read_matrix(args.file)
-    result = certify(src.matrix, columns=src.columns, rows=src.rows, method=args.method)
+    try:
+        result = certify(src.matrix, columns=src.columns, rows=src.rows, method=args.method)
+    except InputError as exc:  # name the file in what certify refuses (limits, unsupported entries)
+        if str(exc).startswith(str(args.file)):
+            raise
+        raise type(exc)(f"{args.file}: {exc}") from None
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:

@@ -141,5 +141,5 @@ def test_an_angle_with_a_59_digit_denominator_is_refused_in_seconds(tmp_path, ca
     n = 1000000000000000000000000000057 * 100000000000000000000000000000067
     f = tmp_path / "semi.json"
     f.write_text(json.dumps({"M": [[f"cos(2*pi/{n})", "1"], ["-1", "-1"]]}))
-    err = _one_line_error(capsys, ["certify", str(f)], "symclosure.limits.MAX_PI_DENOMINATOR")
+    err = _one_line_error(capsys, ["certify", str(f)], "semi.json: ", "symclosure.limits.MAX_PI_DENOMINATOR")
     assert str(n) not in err
