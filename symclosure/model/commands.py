@@ -80,6 +80,14 @@ def _block(title: str, matrix, columns=None) -> str:
     return head + ", nonzero entries:\n" + "\n".join(entries)
 
 
+def _angle_text(v) -> str:
+    from symclosure.model.quantities import Angle
+
+    if isinstance(v, Angle):
+        return f"tan_half:{v.tan_half} (cos = {v.cos}, sin = {v.sin})"
+    return str(v)
+
+
 def show_command(args) -> int:
     """``symclosure show``: print the derived P, J, S, K, palm rows and M, symbolic then at the configuration."""
     model = load(args.file)
@@ -104,6 +112,10 @@ def show_command(args) -> int:
         if conf:
             M = gm.at(conf)
             given = ", ".join(f"{k}={v}" for k, v in conf.items())
+            cranks = model.solved_cranks(parse_assignments(args.at, "--at"))
+            if cranks:
+                out.append("crank angles solved from the joints (loop closure, exact):\n" + "\n".join(
+                    f"  {k}: {_angle_text(v)}" for k, v in cranks.items()))
             out.append(_block(f"M at {given}", M, list(gm.columns)))
     out.append("rows: " + "; ".join(f"{i}: {r}" for i, r in enumerate(gm.rows)))
     print("\n\n".join(out))
@@ -214,6 +226,19 @@ def _finger_locations(model: Model, finger) -> tuple:
     return tuple(ks)
 
 
+def _solved(model: Model, assignments: dict) -> dict:
+    """The solved crank angles, as angles that :func:`symclosure.model.quantities.angle` reads."""
+    from symclosure.model.loops import SolvedAngle
+
+    try:
+        cranks = model.solved_cranks(assignments)
+    except InputError as exc:  # the force analysis reports a bad value itself, naming the option
+        if "cannot close" in str(exc) or "dead centre" in str(exc):
+            raise InputError(f"{model.path}: {exc}") from None
+        return {}
+    return {k: (v.expr if isinstance(v, SolvedAngle) else v) for k, v in cranks.items()}
+
+
 def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> list[FingerForces]:
     r"""Exact contact forces :math:`f = J^{-T}T^{-T}t` of every finger of a model file with a finger drive.
 
@@ -261,6 +286,8 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
         if name not in known:
             raise InputError(f"{path}: --at {name}: unknown coordinate; expected one of {', '.join(sorted(known))}")
     conf = model.configuration_with(assignments)
+    for k, v in _solved(model, assignments).items():  # crank angles solved from the joints (loop closure)
+        conf.setdefault(k, v)
     ts = parse_torques(torques, path)
     selected = [f for f in hand.fingers if finger is None or f.name == finger]
     for name in ts:

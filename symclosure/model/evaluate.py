@@ -201,7 +201,8 @@ class CompiledMatrix:
         for a in self.angles:
             if a not in values:
                 raise InputError(f"configuration: no value for {a}")
-            c, s = cos_sin(values[a])
+            v = values[a]
+            c, s = v.cs if hasattr(v, "cs") else cos_sin(v)  # a solved angle carries its cos and sin
             out += [c, s]
         for x in self.others:
             if x not in values:
@@ -227,6 +228,8 @@ class CompiledMatrix:
                 t = Fraction(int(v.tan_half.p), int(v.tan_half.q))
                 d = 1 + t * t
                 out += [(1 - t * t) / d, 2 * t / d]
+            elif hasattr(v, "cs"):  # a solved angle (symclosure.model.loops.SolvedAngle)
+                out += [_fraction(v.cs[0]), _fraction(v.cs[1])]
             else:
                 out += [_fraction(sympy.cos(v)), _fraction(sympy.sin(v))]
         for x in self.others:

@@ -529,6 +529,7 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
         if extra:
             raise InputError(f"grasp {grasp.name}: the contacts depend on {', '.join(map(str, extra))}, which are "
                              f"not joints or object pose coordinates")
+    solver = _loop_solver(hand) if any(d.kind == "four_bar" and d.assembly for d in hand.transmission.drives) else None
     ev = CompiledMatrix(M, angles, others)
     chk = CompiledMatrix(sympy.Matrix([[e] for e in checks]), angles, others) if checks else None
     cev = CompiledMatrix(sympy.Matrix([[F] for _, F in closures]) if closures else sympy.zeros(0, 1), angles, others)
@@ -538,5 +539,39 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
         K=sympy.ImmutableMatrix(K), L=sympy.ImmutableMatrix(L), palm=sympy.ImmutableMatrix(Np),
         angles=tuple(angles), coordinates=tuple(others), closures=closures,
         notes=tuple(knotes + lnotes), hand_class=hand_class(G), evaluator=ev, closure_evaluator=cev,
-        check_evaluator=chk, check_labels=tuple(labels),
+        check_evaluator=chk, check_labels=tuple(labels), solver=solver,
     )
+
+
+def _loop_solver(hand: Hand):
+    """The crank angles of every four-bar finger from its joint angles (:mod:`symclosure.model.loops`)."""
+    from symclosure.model.loops import as_configuration_angle, solve_cranks
+    from symclosure.model.quantities import cos_sin
+
+    fingers = {f.name: f for f in hand.fingers}
+    drives = [d for d in hand.transmission.drives if d.kind == "four_bar" and d.assembly]
+
+    def solve(values: dict) -> dict:
+        out = {}
+        for d in drives:
+            f = fingers[d.finger]
+            cs = []
+            for j in f.joints:
+                v = values.get(j.symbol)
+                if v is None:
+                    raise InputError(f"configuration: no value for {j.name} (finger {f.name})")
+                cs.append(v.cs if hasattr(v, "cs") else cos_sin(v))
+            syms = [sympy.Symbol(d.coordinates[f"psi_{k}"], real=True) for k in range(1, f.n)]
+            given = {}
+            for k, sym in enumerate(syms):
+                g = values.get(sym)
+                if g is not None:  # given explicitly (another assembly): kept, and checked by the loop closures
+                    given[k] = g.cs if hasattr(g, "cs") else cos_sin(g)
+            psi = solve_cranks(d.model, cs, d.assembly, f"four-bar finger {f.name}", given)
+            for k, (sym, a) in enumerate(zip(syms, psi)):
+                if k in given:
+                    continue
+                out[sym] = as_configuration_angle(a)
+        return out
+
+    return solve

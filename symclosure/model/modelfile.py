@@ -72,10 +72,22 @@ class Model:
         return constraint_matrix(self.grasp)
 
     def configuration_with(self, assignments: dict) -> dict:
-        """The default configuration updated by ``assignments`` (name -> text)."""
-        out = dict(self.configuration)
+        """The default configuration updated by ``assignments`` (name -> text).
+
+        The crank angles of four-bar fingers are solved from the joints
+        (:mod:`symclosure.model.loops`): their values in the file only choose the
+        assembly, so they are left out unless ``assignments`` gives them.
+        """
+        solved = {c for d in self.grasp.hand.transmission.drives if d.assembly for c in d.coordinates.values()}
+        out = {k: v for k, v in self.configuration.items() if k not in solved}
         out.update(assignments)
         return out
+
+    def solved_cranks(self, assignments: dict | None = None) -> dict:
+        """The crank angles solved at a configuration, by name (for ``show``)."""
+        vals = self.matrix.values(self.configuration_with(assignments or {}))
+        names = {c for d in self.grasp.hand.transmission.drives if d.assembly for c in d.coordinates.values()}
+        return {str(k): v for k, v in vals.items() if str(k) in names}
 
 
 class _Reader:
@@ -513,8 +525,21 @@ def _four_bar(r: _Reader, fb: dict, key: str, fingers: dict, configuration: dict
         if str(exc).startswith(r.path):
             raise
         raise r.err(key, str(exc)) from None
+    assembly = ()
+    if all(j.name in configuration for j in finger.joints) and all(c in configuration for c in cranks):
+        from symclosure.model.loops import assembly_of
+        from symclosure.model.quantities import cos_sin
+
+        def cs(name):
+            v = r.angle(configuration[name], f"configuration.{name}")
+            return tuple(sympy.sympify(x) for x in cos_sin(v))
+
+        try:
+            assembly = assembly_of(model, [cs(j.name) for j in finger.joints], [cs(c) for c in cranks])
+        except InputError as exc:
+            raise r.err(key, str(exc)) from None
     return FingerDrive(r.string(fb["from"], f"{key}.from"), fname, "four_bar", model,
-                       {str(p): c for p, c in zip(psi, cranks)})
+                       {str(p): c for p, c in zip(psi, cranks)}, assembly)
 
 
 def parse_assignments(items, where: str = "--at") -> dict[str, str]:

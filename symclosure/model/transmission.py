@@ -143,6 +143,9 @@ class FingerDrive:
     coordinates : mapping
         Names of that model's extra coordinates (e.g. ``{"psi_1": "psi_1_f1"}``)
         in the configuration of the hand.
+    assembly : tuple of +-1
+        Four-bar drives: the branch of every stage (:func:`symclosure.model.loops.assembly_of`);
+        with it the crank angles are solved from the joints (:mod:`symclosure.model.loops`).
     """
 
     source: str
@@ -150,6 +153,7 @@ class FingerDrive:
     kind: str
     model: object
     coordinates: Mapping = field(default_factory=dict)
+    assembly: tuple = ()
 
     def __post_init__(self):
         if self.kind not in ("four_bar", "tendon"):

@@ -276,7 +276,9 @@ def test_normal_along_the_phalanx_normal_and_offsets(tmp_path):
     (dict(at=["psi_1_1=tan_half:3"], finger="f1"),
      r"sarah_like\.toml: finger f1 \(four-bar drive\): configuration: loop 1 does not close .*psi_1_1, psi_2_1 are "
      r"configuration coordinates"),
-    (dict(at=["theta_2_1=tan_half:1/3"], finger="f1"), r"finger f1 \(four-bar drive\): configuration: loop \d does not close"),
+    (dict(at=["theta_2_1=tan_half:1/3"], finger="f1"),
+     r"sarah_like\.toml: four-bar finger f1: loop 1 cannot close at these joint angles: \|O_1B_1\| = sqrt\(4930\)/25 is "
+     r"out of reach"),
 ])
 def test_bad_input_sarah(kwargs, message):
     with pytest.raises(InputError, match=message):
