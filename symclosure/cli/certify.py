@@ -65,6 +65,26 @@ def run(args) -> int:
         if str(exc).startswith(str(args.file)):
             raise
         raise type(exc)(f"{args.file}: {exc}") from None
+    if str(args.file).lower().endswith(".toml") and result.decided and result.verdict.value == "undetermined":
+        from symclosure.model.modelfile import load, parse_assignments
+
+        model = load(args.file)
+        if model.grasp.pairings and not model.grasp.contacts:  # shapes give the constraint functions: order 2
+            from symclosure.order2.from_model import system_from_model
+            from symclosure.order2.second_order import certify_second_order, second_order_summary
+
+            system = system_from_model(model, parse_assignments(args.at, f"{args.file}: --at"))
+            second = certify_second_order(system, order=args.series_order)
+            if args.json:
+                print(json.dumps(second.to_json(), indent=2))
+            else:
+                title = f"{args.file}: {model.name} (order 2 from the model's shapes; variables are displacements)"
+                from symclosure.core.certificate import Undecided
+                from symclosure.report import undecided_summary
+
+                print(undecided_summary(second, title) if isinstance(second, Undecided)
+                      else second_order_summary(second, title))
+            return 0
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:
