@@ -285,6 +285,14 @@ def plot_command(args) -> int:
         from symclosure.model.modelfile import load, parse_assignments
 
         model = load(args.file)
+        if model.grasp.pairings and not model.grasp.contacts:  # contacts from geometry: its constraint functions
+            from symclosure.order2.from_model import system_from_model
+
+            system = system_from_model(model, parse_assignments(args.at))
+            paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=args.step)
+            for p in paths:
+                print(f"wrote {p}")
+            return 0
         gm = model.matrix
         M = gm.at(model.configuration_with(parse_assignments(args.at)))
         first = certify(M, columns=list(gm.columns), rows=list(gm.rows))

@@ -98,3 +98,12 @@ def test_a_non_utf8_system_file_is_an_input_error(tmp_path):
     with pytest.raises(InputError, match="not a UTF-8 text file") as exc:
         _run([str(bad), "-o", str(tmp_path / "x.png")])
     assert str(bad) in str(exc.value)
+
+
+def test_a_geometric_hand_model_is_drawn_from_its_constraint_functions(tmp_path, capsys):
+    """Contacts from geometry give the model's own phi(w), so `plot MODEL` draws w0 and its neighbours (issue 12)."""
+    from symclosure.cli import main
+
+    out = tmp_path / "fig3d.png"
+    assert main(["plot", str(ROOT / "derivations" / "fig3d.toml"), "-o", str(out)]) == 0
+    assert out.read_bytes().startswith(b"\x89PNG") and f"wrote {out}" in capsys.readouterr().out
