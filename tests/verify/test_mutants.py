@@ -65,12 +65,24 @@ def test_a_valid_report_on_multiples_of_the_modular_prime_is_accepted():
 
 # --- a singular basis is refused, whichever rank decides it -------------------------------------------------------
 # kills x__rank_mod__mutmut_24, 37 and x__rank_at_least__mutmut_12, 14 (a wrong modular inverse or elimination
-# raises the modular rank of a singular matrix), x__rank_exact__mutmut_27, 28 (float or wrong-sign Bareiss steps).
+# raises the modular rank of a singular matrix), x__rank_exact__mutmut_27, 28 (float or wrong-sign Bareiss steps, with the large entries).
 
 
 @pytest.mark.parametrize("scale", [1, P, 3 * P])
 def test_a_forged_form_closed_report_with_a_singular_basis_is_refused(scale):
     problem = _refused(_m(SINGULAR, scale), _form_closed(["1", "1", "1", "1"], [0, 1, 2]))
+    assert problem == "the basis_rows submatrix is singular"
+
+
+# entries of 13 digits: float steps would round where Bareiss divides exactly (r2 = 3 r0 + 5 r1, r3 = -(r0 + r1 + r2))
+_R0, _R1 = [250412573173, 764576291551, -859280659516], [-741206449092, 672870155643, 37017667747]
+_R2 = [3 * x + 5 * y for x, y in zip(_R0, _R1)]
+SINGULAR_BIG = [_R0, _R1, _R2, [-(x + y + z) for x, y, z in zip(_R0, _R1, _R2)]]
+
+
+@pytest.mark.parametrize("scale", [1, P])
+def test_a_singular_basis_with_large_entries_is_refused(scale):
+    problem = _refused(_m(SINGULAR_BIG, scale), _form_closed(["1", "1", "1", "1"], [0, 1, 2]))
     assert problem == "the basis_rows submatrix is singular"
 
 
@@ -262,3 +274,9 @@ def test_string_entries_at_the_limits_are_read_and_beyond_them_refused():
     assert _refused(_m(NFC), _motion("1", longest + "0")) == (
         f"motion[1]: an entry of {MAX_ENTRY_CHARS + 1:,} characters, beyond the verifier's limit "
         f"MAX_ENTRY_CHARS = {MAX_ENTRY_CHARS:,}")
+
+
+# kills x_check_report__mutmut_66 (an entry of M not named in the message).
+def test_a_bad_entry_of_the_matrix_is_named():
+    M = [["1", "0"], ["x", "1"], ["1", "1"]]
+    assert check_report(M, _motion("1", "1")) == _fails("M[1][0]: 'x' is not an exact rational")
