@@ -72,14 +72,14 @@ def test_bad_outputs_are_input_errors_naming_the_path(tmp_path, output, message)
 
 
 def test_an_unwritable_place_is_an_input_error(tmp_path, monkeypatch):
-    import matplotlib.figure
+    import symclosure.files
 
-    def refuse(self, fname, **kw):
-        raise PermissionError(13, "Permission denied", str(fname))
+    def refuse(*args, **kw):
+        raise PermissionError(13, "Permission denied")
 
-    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", refuse)
+    monkeypatch.setattr(symclosure.files.tempfile, "mkstemp", refuse)  # the picture is written through files
     out = tmp_path / "x.png"
-    with pytest.raises(InputError, match="cannot write the picture") as exc:
+    with pytest.raises(InputError, match="cannot write \\(Permission denied\\)") as exc:
         plot_matrices([("t", [[1]], [], [], [])], ["c"], ["a"], out)
     assert str(out) in str(exc.value)
 
