@@ -18,6 +18,9 @@ from symclosure.model import fourbar, tendon
 from symclosure.model.modelfile import load
 
 DERIVATIONS = Path(__file__).resolve().parents[2] / "derivations"
+#: Fig. 3d with its contacts placed by hand (the model before contacts came from geometry): the cable's
+#: singular and out-of-domain configurations, which geometric contacts cannot even reach.
+EXPLICIT_FIG3D = Path(__file__).resolve().parent / "data" / "fig3d_explicit_contacts.toml"
 MODELS = sorted(p.stem for p in DERIVATIONS.glob("*.toml") if p.name != comparisons.COMPARISONS_FILE.name)
 FAST = ["fig2b", "fig3c", "fig3d", "fig4"]  # fragments compiled (every full document is compiled below)
 
@@ -280,16 +283,16 @@ def test_a_model_that_does_not_load(tmp_path):
 def test_configuration_outside_the_domain_leaves_the_old_file(tmp_path):
     out = tmp_path / "fig3d.tex"
     out.write_text("old", encoding="utf-8")
-    with pytest.raises(InputError, match=r"fig3d.toml: configuration: outside the model's domain, M\[2, 1\]"):
-        write_derivation(out, DERIVATIONS / "fig3d.toml", {"x_1": "-1", "x_2": "-6"})
+    with pytest.raises(InputError, match=r"fig3d_explicit_contacts.toml: configuration: outside the model's domain, M\[2, 1\]"):
+        write_derivation(out, EXPLICIT_FIG3D, {"x_1": "-1", "x_2": "-6"})
     assert out.read_text(encoding="utf-8") == "old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fig3d.tex"]  # no temporary file left
 
 
 def test_singular_configuration(tmp_path):
     out = tmp_path / "s.tex"
-    with pytest.raises(InputError, match="fig3d.toml: configuration: singular"):
-        write_derivation(out, DERIVATIONS / "fig3d.toml", {"x_1": "-9", "x_2": "9"})
+    with pytest.raises(InputError, match="fig3d_explicit_contacts.toml: configuration: singular"):
+        write_derivation(out, EXPLICIT_FIG3D, {"x_1": "-9", "x_2": "9"})
     assert not out.exists()
 
 
@@ -336,5 +339,6 @@ def test_a_transcendental_configuration_is_derived_without_comparing_to_the_pape
     from symclosure.cli import main
 
     out = tmp_path / "fig3d_cos1.tex"
-    assert main(["derive", str(DERIVATIONS / "fig3d.toml"), "--at", "x_1=cos(1)-2", "-o", str(out)]) == 0
+    assert main(["derive", str(DERIVATIONS / "fig3d.toml"), "--at", "u_x=cos(1)-1,x_1=cos(1)-2,x_2=cos(1)", "-o",
+                 str(out)]) == 0
     assert "not compared with eq. 56" in out.read_text(encoding="utf-8")
