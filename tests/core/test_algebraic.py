@@ -259,13 +259,15 @@ def test_columns_of_very_different_scale_from_the_cli(tmp_path, capsys):
     rows_=st.lists(st.sampled_from(FACTORS), min_size=4, max_size=4),
     cols=st.lists(st.sampled_from(FACTORS), min_size=3, max_size=3),
 )
+@pytest.mark.slow
 def test_verdict_is_invariant_under_positive_row_and_column_scaling(name, rows_, cols):
     M, verdict = BASES[name]
     base = certify(M)
     assert base.verdict is verdict
     r = certify(scaled(M, rows_, cols))
     assert not isinstance(r, Undecided), r.reason
-    assert r.verdict is verdict and r.path == base.path
+    rational = all(isinstance(x, Fraction) for row in r.matrix for x in row)  # e.g. sqrt(2) * sqrt(2)/2
+    assert r.verdict is verdict and r.path == ("rational" if rational else base.path)
     assert check_report([[str(x) for x in row] for row in r.matrix], r.to_json()).ok
 
 

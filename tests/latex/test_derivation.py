@@ -94,6 +94,7 @@ def test_symbol_names_override_and_printer_class():
 # --------------------------------------------------------------------------- documents: stale, compile
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", MODELS)
 def test_checked_in_derivation_is_not_stale(name):
     tex = DERIVATIONS / f"{name}.tex"
@@ -103,6 +104,7 @@ def test_checked_in_derivation_is_not_stale(name):
         f"derivations/{name}.tex is stale: run  python -m symclosure.latex --regenerate")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", MODELS)
 def test_checked_in_derivation_compiles(tmp_path, name):
     text = (DERIVATIONS / f"{name}.tex").read_text(encoding="utf-8")
@@ -246,6 +248,7 @@ def test_eq32_tendon_ratios_and_eq30_first_entry_fig4():
     assert "equal eq. 32 as printed" in text and "Eq. 30 prints" in text
 
 
+@pytest.mark.slow
 def test_eq31_four_bar_ratios_and_eq30_first_entry_sarah():
     m = model("sarah_like")
     vals = m.matrix.values(m.configuration)

@@ -22,6 +22,7 @@ from symclosure.model import (
 )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", [1, 2, 3, 4])
 def test_fk_jacobian_equals_eq_12_14_symbolically(n):
     lengths = sympy.symbols(f"l_1:{n + 1}", positive=True)

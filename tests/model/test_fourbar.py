@@ -126,6 +126,7 @@ def test_sarah_finger_rates_match_finite_differences():
     assert np.allclose(finite_difference_rates(f, SARAH_AT), exact, rtol=1e-6, atol=1e-6)
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(fingers())
 def test_rates_match_finite_differences(case):
@@ -137,6 +138,7 @@ def test_rates_match_finite_differences(case):
     assert np.allclose(finite_difference_rates(finger, at), exact, rtol=1e-4, atol=1e-6)
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(fingers())
 def test_eq31_product_of_h_ratios_equals_derived_row(case):
@@ -170,6 +172,7 @@ def test_symbolic_row_evaluates_to_exact_row():
     assert c.xreplace(rep).applyfunc(sympy.cancel) == actuation_row(f, SARAH_AT)
 
 
+@pytest.mark.slow
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(fingers(), st.lists(st.fractions(max_denominator=7, min_value=-3, max_value=3), min_size=4, max_size=4))
 def test_absolute_and_relative_rows_agree(case, rates):
@@ -262,6 +265,7 @@ def _eq30_printed(X):
     return sympy.Matrix([[2 - X[0]] + [-x for x in X[1:]]])
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(fingers(n=3))
 def test_sarah_row_derived_from_geometry(case):

@@ -479,6 +479,7 @@ def _paths(node, prefix=()):
     ("fig3b", ()),
     ("fig2c", ("second_order", "escape")),  # curved gaps (slower Taylor expansions): the escape only
 ])
+@pytest.mark.slow
 def test_any_field_of_any_type_never_raises(name, under):
     """Every field outside the first-order part (the core's checker) replaced by JSON values of each type."""
     base = _report(name)
