@@ -31,6 +31,7 @@ from fractions import Fraction
 
 import sympy
 
+from symclosure.exact.sign import tidy
 from symclosure.errors import FloatInputError, InputError
 from symclosure.model.quantities import Angle, cos_sin
 
@@ -115,9 +116,7 @@ def _code(e, names) -> str:
 def _exact_simplify(v: sympy.Expr) -> sympy.Expr:
     if v.atoms(sympy.Float):  # exact inputs only: a float here would be a bug, never a guess
         raise FloatInputError(f"a float {v} reached the exact evaluator of M; give exact values")
-    if v.is_Rational:
-        return v
-    return sympy.radsimp(sympy.simplify(v))
+    return tidy(v)  # the one exact simplification (symclosure.exact.sign): value-preserving rewrites only
 
 
 def _fraction(v) -> Fraction:

@@ -30,7 +30,8 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from symclosure.errors import InputError, ShapeError
+from symclosure.exact.sign import is_zero
+from symclosure.errors import InputError, ShapeError, SignUndecidable
 from symclosure.model.quantities import Angle, angle, cos_sin, exact_expr
 
 __all__ = [
@@ -64,6 +65,15 @@ def rotation(z=0, y=0, x=0) -> sympy.ImmutableMatrix:
     Rx = sympy.Matrix([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
     return sympy.ImmutableMatrix(Rz * Ry * Rx)
 
+
+
+def _all_zero(entries, where: str) -> bool:
+    """Every entry proved 0 by the one oracle; one it cannot decide is refused, never assumed."""
+    try:
+        return all(is_zero(e, where) for e in entries)
+    except SignUndecidable:
+        raise InputError(f"{where}: cannot prove that it is a rotation (an entry of R^T R - I or det R - 1 "
+                         "is undecidable); give exact rational or algebraic entries") from None
 
 @dataclass(frozen=True)
 class Joint:
@@ -155,9 +165,9 @@ class Finger:
         R = sympy.ImmutableMatrix(self.base_rotation)
         if R.shape != (3, 3):
             raise ShapeError(f"{where}: base rotation has shape {R.shape}; expected 3x3")
-        if not R.free_symbols and sympy.simplify(R.T * R - sympy.eye(3)) != sympy.zeros(3, 3):
+        if not R.free_symbols and not _all_zero(R.T * R - sympy.eye(3), f"{where}: base rotation"):
             raise InputError(f"{where}: base rotation {R.tolist()} is not a rotation (R^T R != I)")
-        if not R.free_symbols and sympy.simplify(R.det() - 1) != 0:
+        if not R.free_symbols and not _all_zero([R.det() - 1], f"{where}: base rotation"):
             raise InputError(f"{where}: base rotation {R.tolist()} is a reflection (det R = -1); expected a rotation")
         object.__setattr__(self, "joints", joints)
         object.__setattr__(self, "lengths", lengths)
