@@ -34,7 +34,7 @@ import sympy  # noqa: E402
 
 from symclosure import limits  # noqa: E402
 from symclosure.errors import InputError  # noqa: E402
-from symclosure.files import write_outputs  # noqa: E402
+from symclosure.files import read_text, write_outputs  # noqa: E402
 
 __all__ = ["PLOT_STEP", "plot_command", "plot_matrices", "plot_system"]
 
@@ -266,8 +266,8 @@ def _is_system_file(path) -> bool:
     import tomllib
 
     try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        data = tomllib.loads(read_text(path, "a TOML file"))
+    except (InputError, tomllib.TOMLDecodeError):
         return True  # let the system loader report the problem (an InputError naming the file)
     return "planar_body" in data or "constraint" in data
 

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import json
 import tomllib
-from pathlib import Path
 
 from symclosure import limits
 from symclosure.cli.options import add_at, add_json
 from symclosure.errors import InputError
+from symclosure.files import read_text
 
 HELP = "decide and prove form-closure: of M w >= 0 (a matrix or a hand model), or of constraint functions (order 2)"
 
@@ -33,8 +33,8 @@ def is_constraint_system(path: str) -> bool:
     if not str(path).lower().endswith(".toml"):
         return False
     try:
-        data = tomllib.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        data = tomllib.loads(read_text(path, "a TOML file"))
+    except (InputError, tomllib.TOMLDecodeError):
         return False  # the model loader reports the problem with its place
     return "system" in data
 

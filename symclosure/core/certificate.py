@@ -17,11 +17,11 @@ import enum
 import json
 import sys
 from decimal import Decimal
-from pathlib import Path
 from dataclasses import dataclass, field
 from fractions import Fraction
 
 from symclosure.errors import InputError
+from symclosure.files import read_text
 
 __all__ = [
     "Certificate",
@@ -68,16 +68,11 @@ def read_report(path) -> object:
     Raises :class:`~symclosure.errors.InputError` naming the file and what is wrong.
     """
     where = str(path)
+    text = read_text(where, "a JSON report")
     try:
-        return json.loads(Path(where).read_text(encoding="utf-8"), parse_float=Decimal)
-    except FileNotFoundError:
-        raise InputError(f"{where}: no such file") from None
-    except IsADirectoryError:
-        raise InputError(f"{where}: is a directory; expected a JSON report") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{where}: not a UTF-8 text file; expected a JSON report") from None
-    except OSError as exc:
-        raise InputError(f"{where}: cannot read the report ({exc.strerror or exc})") from None
+        return json.loads(text, parse_float=Decimal)
+    except RecursionError:
+        raise InputError(f"{where}: JSON nested too deeply; expected a report object") from None
     except json.JSONDecodeError as exc:
         raise InputError(f"{where}: not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})") from None
 

@@ -39,6 +39,7 @@ from pathlib import Path
 import sympy
 
 from symclosure.errors import InputError
+from symclosure.files import read_text
 from symclosure.model.contacts import Contact
 from symclosure.model.fingers import Finger, Joint, rotation
 from symclosure.model.hand import Grasp, GraspMatrix, Hand, constraint_matrix
@@ -164,14 +165,7 @@ def load(path) -> Model:
         When the file cannot be read or is not a valid model (the message names
         the file, the key and what was expected).
     """
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a UTF-8 text file; expected a TOML model") from None
-    except OSError as exc:
-        raise InputError(f"{path}: cannot read the model file ({exc.strerror or exc})") from None
-    return loads(text, str(path))
+    return loads(read_text(path, "a TOML model file"), str(path))
 
 
 def loads(text: str, path: str = "<string>") -> Model:

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import decimal
 import tomllib
-from pathlib import Path
 
 from symclosure.errors import InputError
+from symclosure.files import read_text
 from symclosure.order2.constraints import ConstraintSystem, check_table, system_from_text
 from symclosure.order2.curvature import planar_body_from_table
 
@@ -93,13 +93,4 @@ def loads_system(text: str, path: str = "<string>") -> ConstraintSystem:
 
 def load_system(path) -> ConstraintSystem:
     """Read a constraint-system TOML file (errors name the file and the key)."""
-    p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"{path}: not a UTF-8 text file (byte {exc.start}); expected a TOML constraint file") from None
-    except IsADirectoryError:
-        raise InputError(f"{path}: is a directory; expected a TOML constraint file") from None
-    except OSError as exc:  # missing, unreadable, ...
-        raise InputError(f"{path}: cannot read the constraint file ({exc.strerror or exc})") from None
-    return loads_system(text, str(path))
+    return loads_system(read_text(path, "a TOML constraint file"), str(path))

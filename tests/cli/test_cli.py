@@ -77,7 +77,10 @@ def test_certify_a_hand_model_file(capsys):
 
     assert main(["certify", str(ROOT / "derivations" / "fig3d.toml")]) == 0
     out = capsys.readouterr().out
-    assert "verdict: undetermined (order 1)" in out and "u_x = x_1 = x_2" in out
+    # undetermined at first order (free along u_x = x_1 = x_2), so the model's own constraint functions
+    # go on to order 2 (issue 12): form-closed with lambda = (5, 5, 8), as Table II says
+    assert "first order (eq. 36-38): undetermined" in out and "verdict: form-closed (order 2)" in out
+    assert "lambda = [5, 5, 8]" in out
     assert main(["certify", "--json", str(ROOT / "derivations" / "fig3c.toml")]) == 0
     assert json.loads(capsys.readouterr().out)["verdict"] == "form-closed"
 

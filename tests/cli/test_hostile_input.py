@@ -143,3 +143,16 @@ def test_an_angle_with_a_59_digit_denominator_is_refused_in_seconds(tmp_path, ca
     f.write_text(json.dumps({"M": [[f"cos(2*pi/{n})", "1"], ["-1", "-1"]]}))
     err = _one_line_error(capsys, ["certify", str(f)], "semi.json: ", "symclosure.limits.MAX_PI_DENOMINATOR")
     assert str(n) not in err
+
+
+@pytest.mark.parametrize("argv, name", [
+    (["certify", "{f}"], "hand.toml"),            # a model (or constraint-system) file
+    (["show", "{f}"], "hand.toml"),
+    (["check", "{f}", "--matrix", "derivations/matrices/eq41.json"], "report.json"),
+    (["audit", "{f}"], "catalogue.toml"),
+])
+def test_no_reader_follows_a_link_to_an_endless_device(tmp_path, capsys, argv, name):
+    """Every input file goes through one safe reader: /dev/zero behind any name is one line, never a hang."""
+    link = tmp_path / name
+    link.symlink_to("/dev/zero")
+    _one_line_error(capsys, [a.format(f=link) for a in argv], name, "not a regular file")

@@ -85,7 +85,7 @@ def test_transmission_errors():
 def test_invalid_toml_and_missing_file(tmp_path):
     with pytest.raises(InputError, match="j.toml: not valid TOML"):
         loads("[object", "j.toml")
-    with pytest.raises(InputError, match="cannot read the model file"):
+    with pytest.raises(InputError, match="no such file"):
         load(tmp_path / "nope.toml")
 
 

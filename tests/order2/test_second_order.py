@@ -611,7 +611,7 @@ def test_check_command_unreadable_report_is_an_input_error(tmp_path, content, me
 
 
 def test_missing_file_is_an_input_error():
-    with pytest.raises(InputError, match="cannot read"):
+    with pytest.raises(InputError, match="no such file"):
         load_system(SECOND / "no-such-file.toml")
 
 
