@@ -81,6 +81,7 @@ def echo(x, limit: int = MAX_ECHO) -> str:
     return text if len(text) <= limit else f"{text[:limit]}... ({len(text)} characters)"
 
 
+# Deliberate twin of symclosure/files.py read_text (the verifier imports nothing of the solver).
 def _read_bytes(path, what: str) -> bytes:
     where = str(path)
     try:
@@ -135,6 +136,7 @@ def _depth(text: str) -> int:
     return max(itertools.accumulate(map(_STEP.__getitem__, brackets)), default=0)
 
 
+# Deliberate twin of the digit guard in verify/rational.py _number (each checker module stands alone).
 def _int(text: str) -> int:
     digits = len(text.lstrip("-"))
     if digits > MAX_INT_DIGITS:
@@ -253,6 +255,7 @@ def _names(obj, key: str, count: int, where: str):
     return tuple(obj)
 
 
+# Deliberate twin of symclosure/core/matrixfile.py _read_json: the same format, read independently.
 def _matrix_json(text: str, where: str) -> MatrixText:
     data = loads_json(text, where, "a matrix file")
     if not isinstance(data, dict):
@@ -356,6 +359,8 @@ def _value_text(x, where: str) -> str:
     return _entry(x, where)
 
 
+# Deliberate twin of symclosure/order2/constraints.py check_table (the system reader below mirrors
+# symclosure/order2/systemfile.py loads_system): the same format, read independently.
 def _table(obj, where: str, allowed: set, required: set = frozenset()) -> dict:
     if not isinstance(obj, dict):
         raise _Refused(f"{where}: expected a table")
@@ -422,6 +427,7 @@ def read_system(path) -> SystemFile | PlanarBodyFile:
                       tuple(_value_text(at[v], f"{where}: at.{v}") for v in variables), where)
 
 
+# Deliberate twin of symclosure/model/modelfile.py parse_assignments (the --at syntax, read independently).
 def parse_assignments(items, variables, where: str = "--at") -> dict[str, str]:
     """``NAME=VALUE`` assignments (repeated or comma-separated), names among ``variables``.
 

@@ -37,6 +37,7 @@ from fractions import Fraction
 
 from symclosure.verify.fields import check_fields
 from symclosure.verify.inputs import MAX_ENTRY_CHARS, echo
+# The module header and limits mirror verify/irrational.py on purpose: each checker stands alone.
 from symclosure.verify.result import CheckResult
 
 __all__ = ["CheckResult", "check_report"]
