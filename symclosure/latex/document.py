@@ -418,22 +418,6 @@ def _transmission(doc: _Doc, model, vals, remarks: list) -> None:
         doc.matrix("\\boldsymbol{L}", gm.L, None)
 
 
-def _fourbar_at(d, finger, vals) -> dict:
-    from symclosure.model import fourbar
-    from symclosure.model.quantities import Angle
-
-    theta, psi = fourbar.joint_symbols(finger.n)
-    names = {str(t): j.symbol for t, j in zip(theta, finger.joints)}
-    names.update({str(p): sympy.Symbol(d.coordinates[str(p)], real=True) for p in psi})
-    at = {}
-    for local, s in names.items():
-        v = vals.get(s)
-        if v is None:
-            continue
-        at[local] = fourbar.HalfTangent(v.tan_half) if isinstance(v, Angle) else v
-    return at
-
-
 def _drive(doc: _Doc, model, d, vals, remarks: list) -> None:
     finger = next(f for f in model.grasp.hand.fingers if f.name == d.finger)
     k = [f.name for f in model.grasp.hand.fingers].index(d.finger) + 1
@@ -461,7 +445,7 @@ def _drive(doc: _Doc, model, d, vals, remarks: list) -> None:
     else:
         from symclosure.model import fourbar
 
-        at = _fourbar_at(d, finger, vals)
+        at = fourbar.drive_values(d, finger, vals)
         c = fourbar.actuation_row(d.model, at)
         doc.text(f"Finger {k} ({_tt(finger.name)}) is driven through {d.model.n - 1} four-bar stages (Fig. 7a). "
                  f"Implicit differentiation of the loop closures gives, at the configuration, the row $c$ with "

@@ -92,6 +92,7 @@ from symclosure.exact.sign import is_zero, tidy
 __all__ = [
     "FourBarFinger",
     "FourBarStage",
+    "drive_values",
     "HalfTangent",
     "actuation_row",
     "h_distances",
@@ -298,6 +299,26 @@ def joint_symbols(n: int) -> tuple[tuple[sympy.Symbol, ...], tuple[sympy.Symbol,
 
 
 # --------------------------------------------------------------------------- geometry
+
+
+def drive_values(drive, finger, values: dict) -> dict:
+    """The four-bar's own joint values ``theta_i``/``psi_i`` of ``finger`` at a model configuration.
+
+    ``drive`` names the crank coordinates (``drive.coordinates``); ``values`` maps the model's
+    symbols to exact values or :class:`~symclosure.model.quantities.Angle`; angles become
+    :class:`HalfTangent` values so that the loop stays rational where it can.
+    """
+    from symclosure.model.quantities import Angle
+
+    theta, psi = joint_symbols(finger.n)
+    names = {str(t): j.symbol for t, j in zip(theta, finger.joints)}
+    names.update({str(p): sympy.Symbol(drive.coordinates[str(p)], real=True) for p in psi})
+    at = {}
+    for local, s in names.items():
+        v = values.get(s)
+        if v is not None:
+            at[local] = HalfTangent(v.tan_half) if isinstance(v, Angle) else v
+    return at
 
 
 def _symbolic_cs(finger: FourBarFinger) -> dict:

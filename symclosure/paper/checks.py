@@ -183,10 +183,7 @@ def paper_equation(claim, ctx):
 
 def _drive_rows(path: str):
     """For each drive of the model: (finger, derived row c, eq. 31/32 ratios X) at its configuration."""
-    import sympy
-
     from symclosure.model import fourbar, tendon
-    from symclosure.model.quantities import Angle
 
     model = _model(path)
     vals = model.matrix.values(model.configuration)
@@ -196,14 +193,7 @@ def _drive_rows(path: str):
         if d.kind == "tendon":
             out.append((finger.name, tendon.actuation_row(d.model), tendon.eq32_ratios(d.model.radii)))
             continue
-        theta, psi = fourbar.joint_symbols(finger.n)
-        names = {str(t): j.symbol for t, j in zip(theta, finger.joints)}
-        names.update({str(p): sympy.Symbol(d.coordinates[str(p)], real=True) for p in psi})
-        at = {}
-        for local, s in names.items():
-            v = vals.get(s)
-            if v is not None:
-                at[local] = fourbar.HalfTangent(v.tan_half) if isinstance(v, Angle) else v
+        at = fourbar.drive_values(d, finger, vals)
         c = fourbar.actuation_row(d.model, at)
         h = fourbar.h_distances(d.model, at)
         out.append((finger.name, c, fourbar.ratios_from_h(h, d.model.lengths)))

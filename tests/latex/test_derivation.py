@@ -254,7 +254,7 @@ def test_eq31_four_bar_ratios_and_eq30_first_entry_sarah():
     vals = m.matrix.values(m.configuration)
     drive = m.grasp.hand.transmission.drives[0]
     finger = next(f for f in m.grasp.hand.fingers if f.name == drive.finger)
-    at = lx._fourbar_at(drive, finger, vals)
+    at = fourbar.drive_values(drive, finger, vals)
     h = fourbar.h_distances(drive.model, at)
     l = drive.model.lengths
     X = [sympy.Integer(-1)] + [-sympy.prod(h[i - 2] / (h[i - 2] + l[i - 2]) for i in range(2, n + 1))
@@ -278,7 +278,7 @@ def test_a_model_that_does_not_load(tmp_path):
     out = tmp_path / "out.tex"
     with pytest.raises(InputError, match="bad.toml"):
         write_derivation(out, bad)
-    with pytest.raises(InputError, match="cannot read"):
+    with pytest.raises(InputError, match="no such file"):
         write_derivation(out, tmp_path / "missing.toml")
     assert not out.exists() and list(tmp_path.iterdir()) == [bad]
 

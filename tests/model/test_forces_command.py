@@ -286,7 +286,7 @@ def test_bad_input_sarah(kwargs, message):
 
 
 def test_bad_input_files(tmp_path):
-    with pytest.raises(InputError, match=r"nofile\.toml: cannot read the model file"):
+    with pytest.raises(InputError, match=r"nofile\.toml: no such file; expected a TOML model file"):
         model_forces(str(tmp_path / "nofile.toml"))
     p = variant(tmp_path, '''[[contacts]]
 name = "f1 distal"
