@@ -39,6 +39,9 @@ EXPECTED = {
 CLAIMS = {c.id: c for c in load_claims()}
 SEED_TEXT = read_seed()
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "paper_audit.rst"
+#: The claims about the paper's text need the seed (../shared/seed/ beside the clone, as in CI);
+#: a clone without it skips them, and says so, rather than failing.
+needs_seed = pytest.mark.skipif(SEED_TEXT is None, reason=f"the seed text is not at {SEED}")
 
 
 def _norm(s: str) -> str:
@@ -62,6 +65,8 @@ def test_every_claim_has_an_expected_status():
 @pytest.mark.parametrize("cid", sorted(EXPECTED))
 def test_claim_status(cid, ctx):
     row = run_claim(CLAIMS[cid], ctx)
+    if SEED_TEXT is None and row.status == C and EXPECTED[cid] != C:
+        pytest.skip(f"{cid} reads the seed text, which is not at {SEED}")
     assert row.status == EXPECTED[cid], f"{cid}: computed {row.status}: {row.observed}"
     assert row.observed and row.quote, cid
 
@@ -72,6 +77,7 @@ def test_quote_is_verbatim(cid):
     assert _norm(CLAIMS[cid].quote) in _norm(SEED_TEXT), cid
 
 
+@needs_seed
 def test_the_six_numbered_claims_of_issue_16_are_errata_computed_from_their_sources(ctx):
     observed = {cid: run_claim(CLAIMS[cid], ctx).observed for cid in
                 ("V-w0-negative", "xref-V-IIIB", "conclusion-count-rule-nas", "ref32-year",
@@ -84,6 +90,7 @@ def test_the_six_numbered_claims_of_issue_16_are_errata_computed_from_their_sour
     assert "printed - derived = 2" in observed["eq30-first-entry-tendon"]
 
 
+@needs_seed
 def test_a_status_follows_the_data_not_a_string(ctx):
     """Change the recorded year or the cited section and the computed status changes with it."""
     c = CLAIMS["ref32-year"]
@@ -109,6 +116,7 @@ def test_bad_claims_file_is_one_line(tmp_path):
         run_audit(only=["nope"])
 
 
+@needs_seed
 def test_docs_paper_audit_is_in_sync(rows):
     assert DOCS.read_text(encoding="utf-8") == render(rows, "rst"), (
         "docs/paper_audit.rst is stale: symclosure audit-paper --format rst > docs/paper_audit.rst")
