@@ -37,6 +37,7 @@ MAX_INPUT_BYTES = 10_000_000
 #: The exact core is measured up to 200 x 300 (benchmarks/); these bounds refuse, before any work,
 #: inputs whose exact certificates could not be built in reasonable time and memory.
 MAX_COLUMNS = 1_000
+#: Largest number of rows (constraints) of a matrix file.
 MAX_ROWS = 5_000
 
 # -- exact numbers (symclosure.exact.parse, symclosure.exact.sign) ------------------------

@@ -54,7 +54,7 @@ def test_the_api_page_covers_every_public_name(built_docs):
     for name, module in modules.items():
         for attr in getattr(module, "__all__", ()):
             obj = getattr(module, attr)
-            homes = [other for other, m in modules.items() if getattr(m, attr, None) is obj]
+            homes = [name] + [other for other, m in modules.items() if getattr(m, attr, None) is obj]
             if not any(f"{home}.{attr}" in documented for home in homes):
                 missing.append(f"{name}.{attr}")
     assert not missing, f"public names missing from docs/api.rst: {missing}"

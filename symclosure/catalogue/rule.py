@@ -15,8 +15,16 @@ from symclosure.catalogue.schema import Hand
 
 __all__ = ["AGREES", "DISAGREES", "FAILS", "MEETS", "RuleCheck", "UNDECIDED", "rule_assumed", "rule_given"]
 
-MEETS, FAILS, UNDECIDED = "meets", "fails", "cannot decide"
-AGREES, DISAGREES = "agrees", "disagrees"
+#: eq. 54 holds for the hand.
+MEETS = "meets"
+#: eq. 54 fails for the hand.
+FAILS = "fails"
+#: the source does not give the counts eq. 54 needs.
+UNDECIDED = "cannot decide"
+#: a claim about the table agrees with it.
+AGREES = "agrees"
+#: a claim about the table contradicts it.
+DISAGREES = "disagrees"
 
 
 @dataclass(frozen=True)

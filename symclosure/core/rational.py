@@ -34,8 +34,11 @@ from symclosure.core.propose import pivot_columns, pivot_rows, propose_split
 __all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "exact_split", "rational_pieces"]
 
 Vector = tuple[Fraction, ...]
+#: Method label: the HiGHS proposal, rebuilt and checked exactly.
 PROPOSED = "float proposal (HiGHS), exact check"
+#: Method label: the proposal on an exact well-scaled basis of col(M), checked exactly.
 REDUCED = "float proposal on a reduced basis (HiGHS), exact check"
+#: Method label: cdd.gmp's exact LP decided.
 EXACT_LP = "exact LP (cdd.gmp)"
 
 

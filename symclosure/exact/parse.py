@@ -13,6 +13,11 @@ refused before anything is evaluated. By default an irrational entry raises
 parse inside :func:`irrational_entries`) return it as an exact sympy
 expression instead, after checking that it is a finite real number without
 free symbols.
+
+.. py:data:: ALLOWED_NAMES
+
+   The function and constant names an exact expression may use (sympy objects,
+   loaded on first use).
 """
 
 from __future__ import annotations
@@ -43,6 +48,7 @@ __all__ = [
     "parse_real",
 ]
 
+#: A matrix of exact entries: rows of Fractions or exact sympy numbers.
 ExactMatrix = tuple[tuple[Fraction, ...], ...]
 
 # True inside ``irrational_entries()``: irrational entries are returned as sympy

@@ -402,6 +402,7 @@ class Curve(_Shape):
         return ("curve", p, (d[1], -d[0], sympy.Integer(0)), (d, dd))
 
 
+#: The object shapes a model file may name.
 SHAPE_KINDS = {
     "polygon": (Polygon, {"vertices"}, set()),
     "polyhedron": (Polyhedron, {"vertices"}, set()),

@@ -22,7 +22,13 @@ from symclosure.errors import InputError
 
 __all__ = ["AGREES", "CANNOT", "CHECKS", "DISAGREES", "STATUSES", "Context"]
 
-AGREES, DISAGREES, CANNOT = "agrees", "disagrees", "cannot be checked here"
+#: the paper agrees with what symclosure computes.
+AGREES = "agrees"
+#: an erratum: the paper disagrees with what symclosure computes.
+DISAGREES = "disagrees"
+#: the claim cannot be checked here (the row says why).
+CANNOT = "cannot be checked here"
+#: Every status a claim can have.
 STATUSES = (AGREES, DISAGREES, CANNOT)
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -17,6 +17,7 @@ from symclosure.verify.inputs import echo
 
 __all__ = ["MAX_PRECISION_BITS", "REPORT_KEYS", "check_fields"]
 
+#: The keys a first-order report may have; any other is refused.
 REPORT_KEYS = frozenset({"verdict", "order", "g", "constraints", "columns", "rows", "certificate", "equality_rows",
                          "free_cone", "path", "method", "precision", "scaling", "notes"})
 _CERT_KEYS = {"motion", "weights", "basis_rows", "pivot_columns"}
