@@ -18,12 +18,13 @@ import contextlib
 import os
 import stat
 import tempfile
+import tomllib
 from pathlib import Path
 
 from symclosure import limits
 from symclosure.errors import InputError, LimitError
 
-__all__ = ["read_text", "write_outputs"]
+__all__ = ["read_text", "read_toml_tables", "write_outputs"]
 
 _KINDS = {stat.S_IFIFO: "a FIFO", stat.S_IFCHR: "a character device", stat.S_IFBLK: "a block device",
           stat.S_IFSOCK: "a socket", stat.S_IFDIR: "a directory"}
@@ -58,6 +59,21 @@ def read_text(path, what: str, max_bytes: int | None = None) -> str:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise InputError(f"{where}: not a UTF-8 text file (byte {exc.start}); expected {what}") from None
+
+
+def read_toml_tables(path, key: str) -> list:
+    """The ``[[key]]`` tables of a TOML file that holds nothing else (claims, paper comparisons).
+
+    Errors are one line naming the file: unreadable, not TOML, or other content than ``[[key]]`` tables.
+    """
+    try:
+        data = tomllib.loads(read_text(path, f"a TOML file of [[{key}]] tables"))
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: not valid TOML: {exc}") from None
+    tables = data.get(key)
+    if not isinstance(tables, list) or set(data) != {key}:
+        raise InputError(f"{path}: expected only [[{key}]] tables")
+    return tables
 
 
 def write_outputs(outputs: dict) -> list[Path]:

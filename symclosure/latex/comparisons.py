@@ -22,7 +22,6 @@ Every zero and sign here is decided by :mod:`symclosure.exact.sign`:
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -33,7 +32,7 @@ from sympy.parsing.sympy_parser import parse_expr
 from symclosure.errors import InputError, SignUndecidable
 from symclosure.exact.parse import ALLOWED_NAMES, parse_expression
 from symclosure.exact.sign import sign, vanishes_identically
-from symclosure.files import read_text
+from symclosure.files import read_toml_tables
 from symclosure.latex.printer import latex
 
 __all__ = [
@@ -86,13 +85,7 @@ class Comparison:
 def load_comparisons(path=None) -> tuple[Comparison, ...]:
     """Read and validate the comparisons file (default :data:`COMPARISONS_FILE`)."""
     path = Path(path) if path is not None else COMPARISONS_FILE
-    try:
-        data = tomllib.loads(read_text(path, "a TOML file of [[comparison]] tables"))
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML: {exc}") from None
-    rows = data.get("comparison")
-    if not isinstance(rows, list) or set(data) != {"comparison"}:
-        raise InputError(f"{path}: expected only [[comparison]] tables")
+    rows = read_toml_tables(path, "comparison")
     out = []
     for i, raw in enumerate(rows, 1):
         out.append(_comparison(raw, f"{path}: comparison #{i}"))

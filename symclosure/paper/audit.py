@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from symclosure.errors import InputError
-from symclosure.files import read_text
+from symclosure.files import read_text, read_toml_tables
 
 __all__ = ["CLAIMS_FILE", "Claim", "Row", "SEED", "load_claims", "read_seed", "run_audit", "run_claim"]
 
@@ -57,13 +56,7 @@ def load_claims(path=None) -> tuple[Claim, ...]:
     from symclosure.paper.checks import CHECKS
 
     path = Path(path) if path is not None else CLAIMS_FILE
-    try:
-        data = tomllib.loads(read_text(path, "a TOML file of [[claim]] tables"))
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML: {exc}") from None
-    raw = data.get("claim")
-    if not isinstance(raw, list) or set(data) != {"claim"}:
-        raise InputError(f"{path}: expected only [[claim]] tables")
+    raw = read_toml_tables(path, "claim")
     out, seen = [], set()
     for i, c in enumerate(raw, 1):
         where = f"{path}: claim #{i}" + (f" ({c['id']!r})" if isinstance(c, dict) and isinstance(c.get("id"), str) else "")
