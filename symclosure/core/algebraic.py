@@ -864,6 +864,18 @@ def _recognise(balls) -> tuple[Fraction, ...]:
     return tuple(rational_approximation(b).limit_denominator(10**6) for b in balls)
 
 
+def _completed(info, B, J, F, wF, g, prec):
+    """The motion with free part w_F and w_J left to the verifier (None), and the same with w_J
+    recognised as short rationals from its balls (M[B, J] w_J = -M[B, F] w_F), to be checked."""
+    implicit = [None] * g
+    for j, x in zip(F, wF):
+        implicit[j] = x
+    explicit = list(implicit)
+    for j, x in zip(J, _recognise(_solve_motion(info, B, J, F, wF, prec))):
+        explicit[j] = x
+    return implicit, explicit
+
+
 def _prove_undetermined(info, A, prop, why):
     n, g = info.n, info.g
     E = sorted(prop.equalities)
@@ -917,27 +929,14 @@ def _prove_undetermined(info, A, prop, why):
     weights = tuple(None if i in B else lam[i] for i in range(n))
     if _left_zero(info, lam, E):
         weights = tuple(lam)
-    motion = [None] * g
-    for j, x in zip(F, wF):
-        motion[j] = x
-    wJ = _solve_motion(info, B, J, F, wF, prec)
-    explicit = list(motion)
-    for j, x in zip(J, _recognise(wJ)):
-        explicit[j] = x
+    motion, explicit = _completed(info, B, J, F, wF, g, prec)
     if _right_zero(info, explicit, E) and _positive_rows(info, explicit, rest):
         motion = explicit
     free_cone = None
     if not rest:  # C = ker M: one line per free column
         lines = []
         for f in F:
-            vF = [Fraction(int(j == f)) for j in F]
-            v = [None] * g
-            for j, x in zip(F, vF):
-                v[j] = x
-            vJ = _solve_motion(info, B, J, F, vF, prec)
-            guess = list(v)
-            for j, x in zip(J, _recognise(vJ)):
-                guess[j] = x
+            v, guess = _completed(info, B, J, F, [Fraction(int(j == f)) for j in F], g, prec)
             lines.append(tuple(guess) if _right_zero(info, guess, range(n)) else tuple(v))
         free_cone = FreeCone(lineality=tuple(lines), rays=())
     return _Result(verdict=Verdict.UNDETERMINED, motion=tuple(motion), weights=weights, basis_rows=tuple(B),
