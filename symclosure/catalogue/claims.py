@@ -31,6 +31,25 @@ def _names(names: Any) -> str:
     return ", ".join(names) if names else "none"
 
 
+def _verdict(finding: str, bad: list[str], bad_label: str, unknown: list[str],
+             unknown_label: str = "unknown for") -> tuple[str, str]:
+    """Disagrees when some hand contradicts the claim (``bad``), else cannot decide when some
+    hand's column is unknown, else agrees; the finding names the hands of each list.
+
+    >>> _verdict("1 of 2 hands", ["A"], "not underactuated:", ["B"])
+    ('disagrees', '1 of 2 hands; not underactuated: A')
+    >>> _verdict("1 of 2 hands", [], "not underactuated:", ["B"])
+    ('cannot decide', '1 of 2 hands; unknown for B')
+    >>> _verdict("2 of 2 hands", [], "not underactuated:", [])
+    ('agrees', '2 of 2 hands')
+    """
+    if bad:
+        return DISAGREES, f"{finding}; {bad_label} {_names(bad)}"
+    if unknown:
+        return UNDECIDED, f"{finding}; {unknown_label} {_names(unknown)}"
+    return AGREES, finding
+
+
 
 
 def check_claim(claim: Claim, cat: Catalogue) -> ClaimCheck:
@@ -94,11 +113,7 @@ def _others_fail_rule(claim: Claim, cat: Catalogue) -> tuple[str, str]:
     unknown = [h.name for h in others if rule_assumed(h, d).status == UNDECIDED]
     fails = len(others) - len(meets) - len(unknown)
     finding = f"{fails} of the {len(others)} other hands have n_u < {d}"
-    if meets:
-        return DISAGREES, finding + f"; these meet eq. 54: {_names(meets)}"
-    if unknown:
-        return UNDECIDED, finding + f"; n_u unknown for {_names(unknown)}"
-    return AGREES, finding
+    return _verdict(finding, meets, "these meet eq. 54:", unknown, "n_u unknown for")
 
 
 def _mechanism_per_dof(claim: Claim, cat: Catalogue) -> tuple[str, str]:
@@ -221,11 +236,7 @@ def _self_locking_has_mechanisms(claim: Claim, cat: Catalogue) -> tuple[str, str
     others = [h.name for h in cat.hands if h not in locking and h.classes() is not None and (h.n_u or 0) > 0]
     if others:
         finding += f"; with unidirectional mechanisms but no self-locking column: {_names(others)}"
-    if without:
-        return DISAGREES, finding + f"; no mechanism (∅) for {_names(without)}"
-    if unknown:
-        return UNDECIDED, finding + f"; unknown for {_names(unknown)}"
-    return AGREES, finding
+    return _verdict(finding, without, "no mechanism (∅) for", unknown)
 
 
 def _all_underactuated(claim: Claim, cat: Catalogue) -> tuple[str, str]:
@@ -237,11 +248,7 @@ def _all_underactuated(claim: Claim, cat: Catalogue) -> tuple[str, str]:
             bad.append(f"{h.name} ({h.actuators} actuators, {h.dof} dof)")
     known = len(cat.hands) - len(unknown)
     finding = f"{known - len(bad)} of {known} hands with known counts have fewer actuators than dof"
-    if bad:
-        return DISAGREES, finding + f"; not underactuated: {_names(bad)}"
-    if unknown:
-        return UNDECIDED, finding + f"; unknown for {_names(unknown)}"
-    return AGREES, finding
+    return _verdict(finding, bad, "not underactuated:", unknown)
 
 
 _CHECKERS = {
