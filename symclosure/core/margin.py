@@ -1,0 +1,352 @@
+"""Certified margins: how far a grasp is from changing its first-order verdict (issue 13, item 3).
+
+Each row of M is scaled to unit infinity-norm, exactly (:func:`normalised_rows`);
+call the result :math:`\\tilde M`. The signed margin is
+
+* not form-closed (eq. 36): :math:`-\\max\\{t : \\tilde M w \\ge t\\mathbf 1,\\ \\|w\\|_\\infty \\le 1\\}`,
+  the strict motion problem; its dual is :math:`\\min\\{\\|\\tilde M^T y\\|_1 : y \\ge 0,\\ \\mathbf 1^T y = 1\\}`;
+* form-closed (eq. 37): :math:`\\max\\{t : \\lambda^T \\tilde M = 0,\\ \\lambda \\ge t\\mathbf 1,\\ \\mathbf 1^T\\lambda = 1\\}`,
+  the weights problem; its dual is :math:`\\min\\{s : z = \\tilde M w + s\\mathbf 1 \\ge 0,\\ \\mathbf 1^T z = 1\\}`;
+* undetermined (eq. 38): 0, proved by the strict motion problem, whose optimum is then 0.
+
+Each value is exact and proved optimal by a primal and a dual solution with the
+same objective. HiGHS proposes an optimal basis; the vertex and the dual on it are
+rebuilt exactly (FLINT) and checked; if that fails, cdd.gmp's exact LP (in an
+isolated child, as :mod:`symclosure.core.cone` runs it) solves the primal and the
+dual. :mod:`symclosure.verify.margin` then re-checks the JSON form independently.
+docs/margins.rst explains the measure.
+
+>>> m = certified_margin([[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]], "form-closed")  # eq. 41
+>>> m.value, m.primal["weights"]
+(Fraction(1, 4), (Fraction(1, 4), Fraction(1, 4), Fraction(1, 4), Fraction(1, 4)))
+>>> certified_margin([[1, 0], [0, 2]], "not-form-closed").value
+Fraction(-1, 1)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from symclosure.core.certificate import Verdict, format_number
+from symclosure.errors import CertificateError, InputError, UnsupportedEntryError
+from symclosure.exact import linalg
+from symclosure.exact.parse import exact_matrix, is_rational_matrix
+
+try:
+    import highspy
+except ImportError:  # pragma: no cover - highspy is a dependency
+    highspy = None
+
+__all__ = ["MOTION", "Margin", "WEIGHTS", "certified_margin", "margin_problem", "normalised_rows"]
+
+Vector = tuple[Fraction, ...]
+#: The strict motion problem (not form-closed and undetermined grasps).
+MOTION = "motion"
+#: The weights problem (form-closed grasps).
+WEIGHTS = "weights"
+#: How the matrix is normalised before either problem is solved.
+NORMALISATION = "each row divided by its infinity-norm (largest absolute entry); zero rows kept"
+
+_PROPOSED = "HiGHS basis, rebuilt and checked exactly"
+_EXACT_LP = "exact LP (cdd.gmp), primal and dual"
+
+
+def normalised_rows(M) -> tuple[Vector, ...]:
+    """Each row of a rational M divided by its largest absolute entry (exact); a zero row stays zero.
+
+    >>> normalised_rows([[2, -4], [0, 0], [Fraction(1, 3), 0]])
+    ((Fraction(1, 2), Fraction(-1, 1)), (Fraction(0, 1), Fraction(0, 1)), (Fraction(1, 1), Fraction(0, 1)))
+    """
+    out = []
+    for row in M:
+        row = [Fraction(x) for x in row]
+        norm = max(abs(x) for x in row)
+        out.append(tuple(x / norm for x in row) if norm else tuple(row))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Margin:
+    """A certified signed margin (docs/margins.rst).
+
+    Attributes
+    ----------
+    value : Fraction
+        The signed margin: < 0 not form-closed, > 0 form-closed, 0 undetermined.
+    verdict : str
+        The first-order verdict it belongs to.
+    problem : str
+        :data:`MOTION` or :data:`WEIGHTS`: which LP ``primal`` and ``dual`` solve.
+    primal, dual : dict
+        ``MOTION``: primal ``{"motion": w, "t": t}``, dual ``{"weights": y}``;
+        ``WEIGHTS``: primal ``{"weights": lambda, "t": t}``, dual ``{"motion": w, "s": s}``.
+        Their objectives (t, and :math:`\\|\\tilde M^T y\\|_1` or s) are equal.
+    matrix : tuple of tuple of Fraction
+        M as given (the verifier normalises it itself).
+    method : str
+        Which solver found the optimum.
+    """
+
+    value: Fraction
+    verdict: str
+    problem: str
+    primal: dict
+    dual: dict
+    matrix: tuple
+    method: str
+
+    def to_json(self) -> dict:
+        """The JSON form read by :func:`symclosure.verify.margin.check_margin` (numbers as strings)."""
+
+        def conv(part):
+            return {k: (format_number(v) if isinstance(v, Fraction) else [format_number(x) for x in v])
+                    for k, v in part.items()}
+
+        return {
+            "kind": "margin",
+            "value": format_number(self.value),
+            "verdict": self.verdict,
+            "normalisation": NORMALISATION,
+            "problem": self.problem,
+            "primal": conv(self.primal),
+            "dual": conv(self.dual),
+            "matrix": [[format_number(x) for x in row] for row in self.matrix],
+            "method": self.method,
+        }
+
+
+# -- a small exact LP layer: maximize c.x subject to rows a.x <= b ("le") or a.x = b ("eq"), x free --
+
+
+@dataclass(frozen=True)
+class _LP:
+    rows: tuple  # tuple of Vector
+    rhs: Vector
+    eq: tuple  # bool per row
+    cost: Vector
+
+
+def _dot(a, x) -> Fraction:
+    return sum((p * q for p, q in zip(a, x) if p and q), Fraction(0))
+
+
+def _optimal(lp: _LP, x, z) -> bool:
+    """x primal feasible, z dual feasible (A^T z = c, z >= 0 on "le" rows) and c.x = b.z, exactly."""
+    for a, b, eq in zip(lp.rows, lp.rhs, lp.eq):
+        v = _dot(a, x)
+        if (v != b) if eq else (v > b):
+            return False
+    if any(zk < 0 for zk, eq in zip(z, lp.eq) if not eq):
+        return False
+    n = len(lp.cost)
+    if any(sum((zk * a[j] for zk, a in zip(z, lp.rows) if zk), Fraction(0)) != lp.cost[j] for j in range(n)):
+        return False
+    return _dot(lp.cost, x) == _dot(lp.rhs, z)
+
+
+def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
+    """The rows HiGHS leaves nonbasic (tight) at its optimum, when every column is basic; else None."""
+    if highspy is None:  # pragma: no cover
+        return None
+    m, nv = scaled.shape
+    h = highspy._Highs()  # the C++ solver itself: no banner (see symclosure.core.propose)
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("log_to_console", False)
+    inf = highspy.kHighsInf
+    model = highspy.HighsLp()
+    model.num_col_, model.num_row_ = nv, m
+    model.col_cost_ = -np.array([float(c) for c in lp.cost])  # HiGHS minimises
+    model.col_lower_, model.col_upper_ = np.full(nv, -inf), np.full(nv, inf)
+    rhs = np.array([float(b) for b in lp.rhs])
+    model.row_lower_ = np.where(np.array(lp.eq), rhs, -inf)
+    model.row_upper_ = rhs
+    cols = [np.flatnonzero(scaled[:, j]) for j in range(nv)]
+    model.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    model.a_matrix_.num_col_, model.a_matrix_.num_row_ = nv, m
+    model.a_matrix_.start_ = np.concatenate([[0], np.cumsum([len(r) for r in cols])]).astype(np.int32)
+    model.a_matrix_.index_ = np.concatenate(cols).astype(np.int32) if m else np.zeros(0, np.int32)
+    model.a_matrix_.value_ = np.concatenate([scaled[r, j] for j, r in enumerate(cols)])
+    if h.passModel(model) == highspy.HighsStatus.kError:
+        return None
+    h.run()
+    if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
+    basis = h.getBasis()
+    if not basis.valid or any(s != highspy.HighsBasisStatus.kBasic for s in basis.col_status):
+        return None
+    tight = [i for i, s in enumerate(basis.row_status) if s != highspy.HighsBasisStatus.kBasic]
+    return tight if len(tight) == nv else None
+
+
+def _on_basis(lp: _LP, tight: list[int]):
+    """The exact vertex and dual of the square system of the tight rows, or None if singular/not optimal."""
+    nv = len(lp.cost)
+    A = [list(lp.rows[i]) for i in tight]
+    if linalg.rank(A, nv) < nv:
+        return None
+    x = linalg.solve(A, [lp.rhs[i] for i in tight])
+    zt = linalg.solve([list(col) for col in zip(*A)], list(lp.cost))
+    z = [Fraction(0)] * len(lp.rows)
+    for i, v in zip(tight, zt):
+        z[i] = v
+    return (x, tuple(z)) if _optimal(lp, x, z) else None
+
+
+def _cdd_solve(lp: _LP):
+    """cdd.gmp's exact optimum of the primal and of the dual LP, checked; in isolated children."""
+    from symclosure.core import cone  # cdd.gmp: loaded only when needed
+
+    nv, m = len(lp.cost), len(lp.rows)
+    primal = [[b, *(-a for a in row)] for row, b in zip(lp.rows, lp.rhs)]  # b - a.x >= 0
+    lin = [i for i, eq in enumerate(lp.eq) if eq]
+    x = cone._solve(primal, lin, [0, *lp.cost], True, lambda s: tuple(s.primal_solution))
+    # Dual: minimise b.z subject to A^T z = c, z_k >= 0 on the "le" rows.
+    dual = [[-lp.cost[j], *(row[j] for row in lp.rows)] for j in range(nv)]
+    dual += [[0, *(int(k == i) for k in range(m))] for i in range(m) if not lp.eq[i]]
+    z = cone._solve(dual, list(range(nv)), [0, *lp.rhs], False, lambda s: tuple(s.primal_solution))
+    return (x, z) if _optimal(lp, x, z) else None
+
+
+def _solve(lp: _LP, method: str):
+    """An exactly proved optimal (x, z, method label) of the LP."""
+    if method == "auto":
+        A = np.array([[float(a) for a in row] for row in lp.rows], dtype=float)
+        tight = _highs_basis(lp, A)
+        if tight is not None:
+            found = _on_basis(lp, tight)
+            if found is not None:
+                return (*found, _PROPOSED)
+    found = _cdd_solve(lp)
+    if found is None:
+        raise ArithmeticError("cddlib's exact LP returned a solution that fails the exact check")  # a bug
+    return (*found, _EXACT_LP)
+
+
+# -- the two margin problems --------------------------------------------------------------------
+
+
+def margin_problem(N, problem: str) -> _LP:
+    """The LP of ``problem`` on normalised rows N, as ``max c.x`` s.t. ``A x <= b`` / ``A x = b``.
+
+    ``MOTION``: x = (w, t); rows ``t - n_i w <= 0``, ``w_j <= 1``, ``-w_j <= 1``.
+    ``WEIGHTS``: x = (lambda, t); rows ``N^T lambda = 0``, ``1^T lambda = 1``, ``t - lambda_i <= 0``.
+    """
+    n, g = len(N), len(N[0])
+    one, zero = Fraction(1), Fraction(0)
+    rows, rhs, eq = [], [], []
+    if problem == MOTION:
+        for r in N:
+            rows.append((*(-x for x in r), one))
+            rhs.append(zero)
+            eq.append(False)
+        for j in range(g):
+            for s in (one, -one):
+                rows.append((*(s if k == j else zero for k in range(g)), zero))
+                rhs.append(one)
+                eq.append(False)
+        cost = (*([zero] * g), one)
+    else:
+        for j in range(g):
+            rows.append((*(r[j] for r in N), zero))
+            rhs.append(zero)
+            eq.append(True)
+        rows.append((*([one] * n), zero))
+        rhs.append(one)
+        eq.append(True)
+        for i in range(n):
+            rows.append((*(-one if k == i else zero for k in range(n)), one))
+            rhs.append(zero)
+            eq.append(False)
+        cost = (*([zero] * n), one)
+    return _LP(tuple(rows), tuple(rhs), tuple(eq), cost)
+
+
+def _verdict_name(verdict) -> str:
+    if hasattr(verdict, "verdict"):  # a Certification
+        verdict = verdict.verdict
+    name = verdict.value if isinstance(verdict, Verdict) else verdict
+    if name not in (v.value for v in Verdict):
+        raise InputError(f"verdict {verdict!r}: expected one of {', '.join(v.value for v in Verdict)} "
+                         "(the first-order verdict; a grasp form-closed only at order 2 has margin 0: pass 'undetermined')")
+    return name
+
+
+def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -> Margin:
+    """The certified signed margin of ``M w >= 0`` for its first-order ``verdict`` (docs/margins.rst).
+
+    Parameters
+    ----------
+    M : matrix
+        The constraint matrix of eq. 34, rational (as :func:`symclosure.certify` accepts it).
+    verdict : str, Verdict or Certification
+        The first-order verdict (eq. 36-38). It is not trusted: if the LP's
+        optimum contradicts it, :class:`~symclosure.errors.InputError` says so.
+    method : {"auto", "exact"}
+        ``"auto"``: HiGHS proposes the optimal basis, exact code proves it; ``"exact"``: cdd.gmp only.
+    verify : bool
+        Re-check the result with :func:`symclosure.verify.margin.check_margin` (default).
+
+    Raises
+    ------
+    UnsupportedEntryError
+        For irrational M: "margin not computed for irrational M: ...".
+
+    >>> certified_margin([[1, -1, 0], [-1, 0, 1], [0, 1, -1]], "undetermined").value  # eq. 47
+    Fraction(0, 1)
+    """
+    if method not in ("auto", "exact"):
+        raise InputError(f"method must be 'auto' or 'exact', got {method!r}")
+    name = _verdict_name(verdict)
+    try:
+        matrix = exact_matrix(M)
+    except UnsupportedEntryError:
+        matrix = exact_matrix(M, irrational=True)
+    if not is_rational_matrix(matrix):
+        raise UnsupportedEntryError(
+            "margin not computed for irrational M: the optimum of the margin LP on an irrational matrix is an "
+            "algebraic number over the entries' field, and symclosure has no exact LP over such fields; "
+            "certify the verdict with symclosure.certify, or give a rational M (docs/margins.rst)"
+        )
+    N = normalised_rows(matrix)
+    n, g = len(N), len(N[0])
+    problem = WEIGHTS if name == Verdict.FORM_CLOSED.value else MOTION
+    if problem == WEIGHTS and (r := linalg.rank([list(row) for row in matrix], g)) < g:
+        raise InputError(f"verdict 'form-closed' given, but rank M = {r} < g = {g}: "
+                         "the grasp is not form-closed at first order (eq. 37)")
+    lp = margin_problem(N, problem)
+    try:
+        x, z, used = _solve(lp, method)
+    except ArithmeticError as exc:
+        if problem == MOTION:  # always feasible and bounded: a failure is a bug
+            raise
+        raise InputError("verdict 'form-closed' given, but the weights problem has no optimum: no weights "
+                         f"lambda >= 0 with lambda^T M = 0 and sum 1 exist (eq. 37; {exc})") from None
+    if problem == MOTION:
+        w, t = x[:g], x[g]
+        primal, dual = {"motion": w, "t": t}, {"weights": z[:n]}
+        value = -t
+        if name == Verdict.NOT_FORM_CLOSED.value and not t > 0:
+            raise InputError("verdict 'not-form-closed' given, but no motion is strict on every row: "
+                             "the strict motion problem's optimum is 0 (eq. 36)")
+        if name == Verdict.UNDETERMINED.value and t != 0:
+            raise InputError(f"verdict 'undetermined' given, but the motion {[format_number(v) for v in w]} "
+                             "is strict on every row: the grasp is not form-closed (eq. 36)")
+    else:
+        lam, t = x[:n], x[n]
+        primal, dual = {"weights": lam, "t": t}, {"motion": z[:g], "s": z[g]}
+        value = t
+        if not t > 0:
+            raise InputError("verdict 'form-closed' given, but no weights are positive on every row (eq. 37)")
+    result = Margin(value=value, verdict=name, problem=problem, primal=primal, dual=dual, matrix=matrix, method=used)
+    if verify:
+        from symclosure.verify.margin import check_margin
+
+        check = check_margin(result.to_json())
+        if not check.ok:
+            raise CertificateError("symclosure found a margin that fails its own independent check; this is a bug, "
+                                   f"please report it with the matrix: {'; '.join(check.problems)}")
+    return result
+

@@ -1,0 +1,149 @@
+"""Certified margins (symclosure.core.margin; issue 13 item 3), against hand calculations and a float LP."""
+
+import json
+from fractions import Fraction as F
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from scipy.optimize import linprog
+
+from symclosure import certify
+from symclosure.core.margin import MOTION, WEIGHTS, certified_margin, normalised_rows
+from symclosure.errors import FloatInputError, InputError, UnsupportedEntryError
+from symclosure.verify.margin import check_margin
+
+SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+EQ41 = [[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]]  # Fig. 3c: form-closed
+EQ47 = [[1, -1, 0], [-1, 0, 1], [0, 1, -1]]  # Fig. 3d centred: undetermined
+
+
+def test_form_closed_eq41_by_hand():
+    # lambda^T M = 0 forces lambda_1 = lambda_2 (column u_x), lambda_1 = lambda_3 (x_1),
+    # lambda_2 = lambda_4 (x_2): all equal, so with sum 1 the best min weight is 1/4.
+    m = certified_margin(EQ41, "form-closed")
+    assert m.value == F(1, 4) and m.problem == WEIGHTS
+    assert m.primal["weights"] == (F(1, 4),) * 4 and m.primal["t"] == F(1, 4)
+    assert m.dual["s"] == F(1, 4)
+    assert check_margin(m.to_json()).ok
+
+
+def test_not_form_closed_by_hand():
+    # One row (1, 1) normalised is itself; the best |w| <= 1 motion is (1, 1), t = 2; dual y = 1, ||(1,1)||_1 = 2.
+    m = certified_margin([[1, 1]], "not-form-closed")
+    assert m.value == -2 and m.primal == {"motion": (1, 1), "t": 2} and m.dual == {"weights": (1,)}
+    # (1, 0), (0, 2) normalise to the unit rows: t = 1 at w = (1, 1).
+    assert certified_margin([[1, 0], [0, 2]], "not-form-closed").value == -1
+    # Rows (1, 0) and (-1, 1): t = min(w1, w2 - w1) is largest at w = (1/2, 1), t = 1/2.
+    assert certified_margin([[1, 0], [-1, 1]], "not-form-closed").value == F(-1, 2)
+
+
+def test_undetermined_is_zero_with_a_proof():
+    m = certified_margin(EQ47, "undetermined")
+    assert m.value == 0 and m.problem == MOTION and m.primal["t"] == 0
+    assert sum(m.dual["weights"]) == 1 and all(y >= 0 for y in m.dual["weights"])
+    assert check_margin(json.loads(json.dumps(m.to_json()))).ok
+
+
+def test_normalisation_is_exact_and_keeps_zero_rows():
+    assert normalised_rows([[F(-3, 7), F(1, 7)], [0, 0]]) == ((F(-1), F(1, 3)), (F(0), F(0)))
+    # A zero row neither helps nor hurts a form-closed grasp beyond its share of the weight.
+    m = certified_margin(EQ41 + [[0, 0, 0]], "form-closed")
+    assert m.value == F(1, 5) and check_margin(m.to_json()).ok
+
+
+def test_row_scaling_leaves_the_margin_unchanged():
+    scaled = [[F(k) * x for x in row] for k, row in zip((3, F(1, 2), 7, 10), EQ41)]
+    assert certified_margin(scaled, "form-closed").value == F(1, 4)
+
+
+def test_exact_method_agrees_and_says_so():
+    for M, v in ((EQ41, "form-closed"), (EQ47, "undetermined"), ([[1, 0], [-1, 1]], "not-form-closed")):
+        a, b = certified_margin(M, v), certified_margin(M, v, method="exact")
+        assert a.value == b.value and "cdd.gmp" in b.method and check_margin(b.to_json()).ok
+
+
+def test_a_certification_may_be_passed_as_the_verdict():
+    r = certify(EQ41)
+    assert certified_margin(EQ41, r).value == F(1, 4)
+
+
+@pytest.mark.parametrize(
+    "M, verdict, says",
+    [
+        (EQ47, "not-form-closed", "no motion is strict"),
+        ([[1, 1]], "undetermined", "is strict on every row"),
+        ([[1, 1]], "form-closed", "rank M = 1 < g = 2"),
+        ([[1, 0], [0, 1], [1, 1]], "form-closed", "no weights are positive on every row"),
+        ([[1], [2]], "form-closed", "the weights problem has no optimum"),
+        (EQ41, "form-closed (order 2)", "expected one of"),
+    ],
+)
+def test_a_wrong_verdict_is_refused_in_one_line(M, verdict, says):
+    with pytest.raises(InputError, match=None) as info:
+        certified_margin(M, verdict)
+    assert says in str(info.value) and "\n" not in str(info.value)
+
+
+def test_irrational_and_float_input():
+    with pytest.raises(UnsupportedEntryError, match="margin not computed for irrational M: "):
+        certified_margin([[0, 1], ["sqrt(2)", -1], [-1, 0]], "form-closed")
+    with pytest.raises(FloatInputError):
+        certified_margin([[0.5, 1]], "not-form-closed")
+    with pytest.raises(InputError, match="method"):
+        certified_margin(EQ41, "form-closed", method="fast")
+
+
+def _float_margin(M, verdict):
+    A = np.array([[float(x) for x in r] for r in normalised_rows(M)])
+    n, g = A.shape
+    if verdict == "form-closed":  # max t: A^T lam = 0, sum lam = 1, lam >= t
+        c = np.r_[np.zeros(n), -1.0]
+        A_eq = np.vstack([np.c_[A.T, np.zeros(g)], np.r_[np.ones(n), 0.0]])
+        b_eq = np.r_[np.zeros(g), 1.0]
+        A_ub = np.c_[-np.eye(n), np.ones(n)]
+        res = linprog(c, A_ub=A_ub, b_ub=np.zeros(n), A_eq=A_eq, b_eq=b_eq, bounds=[(None, None)] * (n + 1))
+        return -res.fun
+    c = np.r_[np.zeros(g), -1.0]  # max t: A w >= t, |w| <= 1
+    res = linprog(c, A_ub=np.c_[-A, np.ones(n)], b_ub=np.zeros(n), bounds=[(-1, 1)] * g + [(None, None)])
+    return res.fun  # = -t
+
+
+@st.composite
+def matrices(draw, max_rows=7, max_cols=4, bound=4):
+    g = draw(st.integers(1, max_cols))
+    n = draw(st.integers(1, max_rows))
+    rows = draw(st.lists(st.lists(st.integers(-bound, bound), min_size=g, max_size=g), min_size=n, max_size=n))
+    return [[F(x) for x in r] for r in rows]
+
+
+@SETTINGS
+@given(matrices())
+def test_margin_sign_follows_the_verdict_and_agrees_with_a_float_lp(M):
+    verdict = certify(M).verdict.value
+    m = certified_margin(M, verdict)
+    assert check_margin(m.to_json()).ok
+    if verdict == "undetermined":
+        assert m.value == 0
+        return
+    assert (m.value > 0) == (verdict == "form-closed") and m.value != 0
+    assert abs(float(m.value) - _float_margin(M, verdict)) < 1e-7
+
+
+@SETTINGS
+@given(matrices(), st.data())
+def test_margin_is_invariant_under_positive_row_scaling_and_order(M, data):
+    verdict = certify(M).verdict.value
+    perm = data.draw(st.permutations(range(len(M))))
+    k = data.draw(st.lists(st.fractions(min_value=F(1, 9), max_value=9), min_size=len(M), max_size=len(M)))
+    N = [[k[i] * x for x in M[i]] for i in perm]
+    assert certified_margin(N, verdict).value == certified_margin(M, verdict).value
+
+
+def test_a_larger_random_system_on_both_paths():
+    rng = np.random.default_rng(7)
+    M = [[F(int(x)) for x in row] for row in rng.integers(-9, 10, size=(40, 8))]
+    verdict = certify(M).verdict.value
+    a, b = certified_margin(M, verdict), certified_margin(M, verdict, method="exact")
+    assert a.value == b.value and abs(float(a.value) - _float_margin(M, verdict)) < 1e-7

@@ -1,0 +1,139 @@
+"""The independent margin check (symclosure.verify.margin): honest reports pass, forged and malformed ones fail."""
+
+import copy
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from symclosure.verify.margin import MAX_MARGIN_ROWS, check_margin
+
+# Written by hand, not by the solver. Not form-closed: rows (1, 0), (-1, 1); w = (1/2, 1) gives t = 1/2;
+# y = (1/2, 1/2) gives M^T y = (0, 1/2), whose 1-norm is 1/2 = t: both optimal.
+NFC = {
+    "kind": "margin", "value": "-1/2", "verdict": "not-form-closed", "problem": "motion",
+    "matrix": [["1", "0"], ["-1", "1"]],
+    "primal": {"motion": ["1/2", "1"], "t": "1/2"}, "dual": {"weights": ["1/2", "1/2"]},
+}
+# Form-closed eq. 41: lambda = 1/4 each; dual w = 0, s = 1/4 gives z = 1/4 each, sum 1.
+FC = {
+    "kind": "margin", "value": "1/4", "verdict": "form-closed", "problem": "weights",
+    "matrix": [["1", "-1", "0"], ["-1", "0", "1"], ["0", "1", "0"], ["0", "0", "-1"]],
+    "primal": {"weights": ["1/4", "1/4", "1/4", "1/4"], "t": "1/4"}, "dual": {"motion": ["0", "0", "0"], "s": "1/4"},
+}
+# Undetermined eq. 47, with rows scaled by 2 (the verifier normalises them back): t = 0, y = 1/3 each.
+UND = {
+    "kind": "margin", "value": "0", "verdict": "undetermined", "problem": "motion",
+    "matrix": [["2", "-2", "0"], ["-1", "0", "1"], ["0", "1", "-1"]],
+    "primal": {"motion": ["0", "0", "0"], "t": "0"}, "dual": {"weights": ["1/3", "1/3", "1/3"]},
+}
+
+
+@pytest.mark.parametrize("report", [NFC, FC, UND])
+def test_honest_reports_pass(report):
+    r = check_margin(report)
+    assert r.ok, r.problems
+    assert any("equal objectives" in c for c in r.checked)
+
+
+def test_the_verifier_normalises_rows_itself():
+    report = copy.deepcopy(NFC)
+    report["matrix"][0] = ["7/3", "0"]  # a positive multiple of (1, 0): the same normalised row
+    assert check_margin(report).ok
+
+
+def _forged(report, path, value):
+    out = copy.deepcopy(report)
+    target = out
+    for key in path[:-1]:
+        target = target[key]
+    target[path[-1]] = value
+    return out
+
+
+@pytest.mark.parametrize(
+    "report, path, value, says",
+    [
+        (NFC, ("value",), "-1", "value -1 is not the proved optimum -1/2"),
+        (NFC, ("primal", "t"), "1", "below t = 1"),
+        (NFC, ("primal", "motion"), ["2", "2"], "exceeds 1"),
+        (NFC, ("dual", "weights"), ["1", "1/2"], "sum to 3/2"),
+        (NFC, ("dual", "weights"), ["3/2", "-1/2"], "negative"),
+        (NFC, ("dual", "weights"), ["2/3", "1/3"], "objectives differ"),  # feasible, not optimal
+        (NFC, ("primal", "motion"), ["0", "1"], "below t = 1/2"),
+        (NFC, ("verdict",), "undetermined", "needs t = 0"),
+        (NFC, ("verdict",), "form-closed", "proved by the 'weights' problem"),
+        (NFC, ("matrix", 1), ["-1", "2"], "objectives differ"),
+        (FC, ("primal", "weights"), ["1/2", "1/2", "0", "0"], "below t"),
+        (FC, ("primal", "weights"), ["1/4", "1/4", "1/4", "1/2"], "sum to 5/4"),
+        (FC, ("dual", "s"), "1/3", "sums to"),
+        (FC, ("dual", "motion"), ["1", "0", "0"], "normalised M w + s < 0"),
+        (FC, ("matrix", 2), ["0", "2", "1"], "not zero"),
+        (UND, ("primal", "t"), "-1", "objectives differ"),
+        (UND, ("kind",), "report", "expected 'margin'"),
+    ],
+)
+def test_forged_reports_fail_naming_the_fault(report, path, value, says):
+    r = check_margin(_forged(report, path, value))
+    assert not r.ok and says in r.problems[0], r.problems
+
+
+def test_a_form_closed_margin_of_zero_is_refused():
+    # Weights (1, 1, 0)/2 with t = 0 would "prove" 0: a form-closed margin must be positive.
+    report = {"kind": "margin", "value": "0", "verdict": "form-closed", "problem": "weights",
+              "matrix": [["1"], ["-1"], ["0"]], "primal": {"weights": ["1/2", "1/2", "0"], "t": "0"},
+              "dual": {"motion": ["-1"], "s": "1"}}
+    assert not check_margin(report).ok
+
+
+@pytest.mark.parametrize(
+    "change, says",
+    [
+        (lambda r: r.pop("matrix"), "matrix is missing"),
+        (lambda r: r.update(matrix=[]), "matrix is missing, empty"),
+        (lambda r: r.update(matrix=[["1", "0"], ["1"]]), "matrix row 1 has 1 entries; expected 2"),
+        (lambda r: r["matrix"].__setitem__(0, ["1", True]), "not an exact rational"),
+        (lambda r: r["matrix"].__setitem__(0, ["1", 0.5]), "not an exact rational"),
+        (lambda r: r["matrix"].__setitem__(0, ["1", "1/0"]), "denominator 0"),
+        (lambda r: r["matrix"].__setitem__(0, ["1", "sqrt(2)"]), "not an exact rational"),
+        (lambda r: r["matrix"].__setitem__(0, ["1", "7" * 200_000]), "MAX_ENTRY_CHARS"),
+        (lambda r: r.update(matrix=[["1"]] * (MAX_MARGIN_ROWS + 1)), "MAX_MARGIN_ROWS"),
+        (lambda r: r.update(primal=None), "primal is missing or not an object"),
+        (lambda r: r["dual"].pop("weights"), "dual has no 'weights'"),
+        (lambda r: r.update(verdict=None), "verdict None"),
+        (lambda r: r.update(value=None), "value: None is not an exact rational"),
+    ],
+)
+def test_malformed_reports_fail_in_one_line(change, says):
+    report = copy.deepcopy(NFC)
+    change(report)
+    r = check_margin(report)
+    assert not r.ok and says in r.problems[0] and "\n" not in r.problems[0], r.problems
+
+
+def test_a_report_that_is_not_an_object():
+    assert "JSON object" in check_margin(["margin"]).problems[0]
+
+
+def test_long_exact_entries_are_read():
+    big = "1" + "0" * 5000  # beyond Python's default int/str limit, within the verifier's
+    report = copy.deepcopy(NFC)
+    report["matrix"][0] = [big, "0"]
+    assert check_margin(report).ok
+
+
+json_values = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.text(max_size=8) | st.sampled_from(["1/2", "-1", "0", "1/0"]),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner, max_size=4),
+    max_leaves=20,
+)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from([NFC, FC, UND]), st.sampled_from(["value", "verdict", "problem", "matrix", "primal", "dual"]),
+       json_values)
+def test_any_mangled_report_gets_an_answer_never_an_exception(report, key, value):
+    mangled = copy.deepcopy(report)
+    mangled[key] = value
+    r = check_margin(mangled)
+    assert r.ok in (True, False) and (r.ok or r.problems)
