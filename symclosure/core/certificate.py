@@ -247,6 +247,10 @@ class Certification:
         proved (algebraic and interval paths).
     scaling : pair of tuples of str, or None
         Row and column scale factors of the ``scaled-to-rational`` path.
+    rationalized : str or None
+        Set when float input was rationalised on request
+        (``certify(..., rationalize=...)``): what was replaced, and how. The
+        same sentence is one of the ``notes``.
     """
 
     verdict: Verdict
@@ -262,6 +266,7 @@ class Certification:
     notes: tuple[str, ...] = field(default=())
     precision: int | None = None
     scaling: tuple[tuple[str, ...], tuple[str, ...]] | None = None
+    rationalized: str | None = None
 
     decided = True  # an Undecided answer has decided = False
 
@@ -294,8 +299,21 @@ class Certification:
             out["precision"] = self.precision
             if self.scaling is not None:
                 out["scaling"] = {"rows": list(self.scaling[0]), "columns": list(self.scaling[1])}
+        if self.path != "rational" or self.notes:
             out["notes"] = list(self.notes)
         return out
+
+    def _repr_html_(self) -> str:
+        """Jupyter: the verdict as the headline, M with its names, and the certificate (all escaped)."""
+        from symclosure.core.display import certification_html
+
+        return certification_html(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter and LaTeX front ends: the verdict, M and the certificate as display math."""
+        from symclosure.core.display import certification_latex
+
+        return certification_latex(self)
 
 
 @dataclass(frozen=True)
@@ -318,7 +336,7 @@ class Undecided:
         What exact input would decide.
     precision : int
         The highest precision tried, in bits.
-    matrix, columns, rows, path
+    matrix, columns, rows, path, rationalized
         As in :class:`Certification`.
     """
 
@@ -329,8 +347,20 @@ class Undecided:
     columns: tuple[str, ...] = ()
     rows: tuple[str, ...] = ()
     path: str = "interval"
+    rationalized: str | None = None
 
     decided = False
+
+    def _repr_html_(self) -> str:
+        """Jupyter: "undecided" (never a verdict), why, and what input would decide."""
+        from symclosure.core.display import undecided_html
+
+        return undecided_html(self)
+
+    def _repr_latex_(self) -> str:
+        from symclosure.core.display import undecided_latex
+
+        return undecided_latex(self)
 
     def to_json(self) -> dict:
         return {

@@ -9,9 +9,12 @@ re-checked.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from symclosure.core.certificate import Certificate, Certification, Undecided, format_number
+from symclosure.core.inputs import grasp_matrix, is_grasp, rationalize_matrix
 from symclosure.core.rational import rational_pieces
-from symclosure.errors import CertificateError, InputError, ShapeError, UnsupportedEntryError
+from symclosure.errors import CertificateError, FloatInputError, InputError, ShapeError, UnsupportedEntryError
 from symclosure.exact.parse import exact_matrix, is_rational_matrix
 from symclosure.verify.rational import check_report
 
@@ -42,7 +45,8 @@ def _names(given, count: int, default: tuple[str, ...], what: str) -> tuple[str,
     return names
 
 
-def certify(M, columns=None, rows=None, *, method: str = "auto") -> Certification | Undecided:
+def certify(M, columns=None, rows=None, *, at=None, method: str = "auto",
+            rationalize=None) -> Certification | Undecided:
     """Decide and prove the first-order form-closure of ``M w >= 0`` (eq. 36-38).
 
     Parameters
@@ -52,12 +56,26 @@ def certify(M, columns=None, rows=None, *, method: str = "auto") -> Certificatio
         a list of rows of int, :class:`~fractions.Fraction` or exact strings
         (``"-7/2"``, ``"0.125"``, ``"sqrt(3)/2"``, ``"cos(7/10)"``), a sympy
         Matrix with exact entries, or a NumPy integer or object array. Floats
-        are refused.
+        are refused unless ``rationalize`` is given. Or a grasp object of
+        :mod:`symclosure.model` (a ``Grasp``, a ``Model`` read from a file, or
+        a ``GraspMatrix``): M is then derived and evaluated exactly at ``at``
+        (docs/python_api.rst).
     columns, rows : sequence of str, optional
-        Names of the grasp motion components and of the constraints.
+        Names of the grasp motion components and of the constraints (a grasp
+        object names them itself).
+    at : mapping or sequence of str, optional
+        For a grasp object only: the configuration, ``{"x_1": "-1/2",
+        "theta_1": "30 deg"}`` or ``["x_1=-1/2", "theta_1=30deg"]``. A
+        ``Model`` starts from its file's ``[configuration]``.
     method : {"auto", "exact"}
         ``"auto"`` lets a float LP propose the certificate (fast); ``"exact"``
         uses cdd.gmp's exact LPs only. The verdict is the same; both are checked.
+    rationalize : {"exact"} or int, optional
+        Accept float entries (and float configuration values) by replacing
+        each, before anything is decided, with its exact binary value
+        (``"exact"``) or the nearest fraction of denominator at most the given
+        integer. The result's ``rationalized`` says what was done, and its
+        notes (also in the JSON report) repeat it. Floats never decide.
 
     Returns
     -------
@@ -94,6 +112,29 @@ def certify(M, columns=None, rows=None, *, method: str = "auto") -> Certificatio
     """
     if method not in ("auto", "exact"):
         raise InputError(f"method must be 'auto' or 'exact', got {method!r}")
+    try:
+        if is_grasp(M):  # a hand model: derive M at the configuration (eq. 34)
+            M, cols, rws, _name, note = grasp_matrix(M, at, rationalize)
+            columns, rows = cols if columns is None else columns, rws if rows is None else rows
+        elif at is not None:
+            raise InputError(f"at= applies to a grasp object (Grasp, Model or GraspMatrix), not to a "
+                             f"{type(M).__name__} matrix")
+        else:
+            M, note = rationalize_matrix(M, rationalize)
+        result = _certify_exact(M, columns, rows, method)
+    except FloatInputError as exc:
+        if rationalize is not None:
+            raise
+        raise FloatInputError(f"{exc}; or let certify convert floats, saying so in its answer: "
+                              "rationalize=\"exact\" (each float's binary value) or rationalize=N "
+                              "(the nearest fraction with denominator <= N)") from None
+    if note is not None:
+        result = replace(result, rationalized=note, **({"notes": result.notes + (note,)}
+                                                          if isinstance(result, Certification) else {}))
+    return result
+
+
+def _certify_exact(M, columns, rows, method: str) -> Certification | Undecided:
     try:
         matrix = exact_matrix(M)
     except UnsupportedEntryError:
