@@ -2,21 +2,30 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
+import logging
 import tomllib
+from decimal import Decimal
+from fractions import Fraction
 
 from symclosure import limits
-from symclosure.cli.options import add_at, add_json
+from symclosure.cli.options import add_at, add_json, add_place
 from symclosure.errors import InputError
 from symclosure.files import read_text
 
-HELP = "decide and prove form-closure: of M w >= 0 (a matrix or a hand model), or of constraint functions (order 2)"
+HELP = ("decide and prove form-closure, exactly: at first order (M w >= 0, eq. 36-38) for a matrix file or a hand "
+        "model, going on to order 2 where first order is undetermined and the model gives shapes; at orders 1 and 2 "
+        "for a constraint-system file")
 
 
 def add_arguments(p) -> None:
-    p.add_argument("file", help="a matrix file (.json or .csv), a hand model (.toml) or a constraint system (.toml)")
+    p.add_argument("file", help="a matrix file of M (.json or .csv; docs/formats.rst), a hand model (.toml with "
+                               "[object], [[fingers]], [[contacts]]; docs/models.rst) or a constraint-system file "
+                               "(.toml with [system]: constraint functions, docs/higher_order.rst)")
     add_at(p, "a hand model or a constraint system", "theta_1_1=30deg")
     add_json(p)
+    add_place(p)
     p.add_argument(
         "--method", choices=("auto", "exact"), default="auto",
         help="auto: a float LP proposes, exact code verifies (default); exact: cdd.gmp LPs only",
@@ -39,7 +48,54 @@ def is_constraint_system(path: str) -> bool:
     return "system" in data
 
 
+_log = logging.getLogger(__name__)
+
+
+def _exact_text(value) -> str:
+    """A configuration value as exact text that the model reader reads back (``"30 deg"``, ``"-1/2"``)."""
+    if isinstance(value, Decimal):
+        value = Fraction(value)
+    if isinstance(value, (int, Fraction, str)):
+        return str(value)
+    import sympy
+
+    return sympy.sstr(value)
+
+
+def load_model(path, at):
+    """Read a hand model once and derive M: ``(model, configuration, sha256, M, columns, rows)``.
+
+    ``configuration`` is the exact configuration used (the file's, updated by
+    ``at``), name -> text; ``sha256`` is the digest of the file's bytes.
+    """
+    from symclosure.model.modelfile import loads, parse_assignments
+
+    _log.info("load model %s", path)
+    text = read_text(path, "a TOML model file")
+    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    model = loads(text, str(path))
+    configuration = {k: _exact_text(v) for k, v in model.configuration_with(parse_assignments(at, "--at")).items()}
+    _log.info("derive M (eq. 34) of %s at %s", model.name, configuration or "no coordinates")
+    try:
+        M = model.matrix.at(configuration)
+    except InputError as exc:  # name the file in configuration errors
+        if str(exc).startswith(str(path)):
+            raise
+        raise type(exc)(f"{path}: {exc}") from None
+    _log.info("M is %d x %d", M.rows, M.cols)
+    return model, configuration, digest, M, list(model.matrix.columns), list(model.matrix.rows)
+
+
+def model_block(path, model, configuration: dict, digest: str) -> dict:
+    """The ``model`` block of a report: what M was derived from (checked by :func:`symclosure.verify.fields.check_model`)."""
+    return {"name": model.name, "file": str(path), "sha256": digest, "configuration": dict(configuration)}
+
+
 def run(args) -> int:
+    if args.place:  # hand models: solve the named coordinates so that the contacts touch (model/place.py)
+        from symclosure.model.place import place_assignments
+
+        args.at = place_assignments(args.file, args.at, args.place)
     if is_constraint_system(args.file):  # constraint functions: order 1, then order 2
         from symclosure.order2.second_order import second_order_command
 
@@ -50,14 +106,17 @@ def run(args) -> int:
     from symclosure.core.dispatch import certify
     from symclosure.core.matrixfile import MatrixInput, read_matrix
 
-    if str(args.file).lower().endswith(".toml"):  # a hand model: derive M at the configuration
-        from symclosure.model.commands import load_grasp_matrix
+    from symclosure.core.certificate import format_number
+    from symclosure.report import configuration_line, matrix_lines, summary, undecided_summary
 
-        M, columns, rows = load_grasp_matrix(args.file, args.at)
-        src = MatrixInput(matrix=M, columns=tuple(columns), rows=tuple(rows))
+    model = None
+    if str(args.file).lower().endswith(".toml"):  # a hand model: derive M at the configuration
+        model, configuration, digest, M, columns, rows = load_model(args.file, args.at)
+        src = MatrixInput(matrix=M, columns=tuple(columns), rows=tuple(rows), title=model.name)
     else:
         if args.at:
             raise InputError(f"{args.file}: --at applies to hand models (.toml), not to matrix files")
+        _log.info("read matrix file %s", args.file)
         src = read_matrix(args.file)
     try:
         result = certify(src.matrix, columns=src.columns, rows=src.rows, method=args.method)
@@ -65,31 +124,43 @@ def run(args) -> int:
         if str(exc).startswith(str(args.file)):
             raise
         raise type(exc)(f"{args.file}: {exc}") from None
-    if str(args.file).lower().endswith(".toml") and result.decided and result.verdict.value == "undetermined":
-        from symclosure.model.modelfile import load, parse_assignments
-
-        model = load(args.file)
+    header = []
+    if model is not None:
+        header.append(configuration_line(configuration))
+    if result.decided:
+        entries = [[format_number(x) for x in row] for row in result.matrix]
+        header += matrix_lines(entries, result.columns, result.rows)
+    if model is not None and result.decided and result.verdict.value == "undetermined":
         if model.grasp.pairings and not model.grasp.contacts:  # shapes give the constraint functions: order 2
+            from symclosure.model.modelfile import parse_assignments
             from symclosure.order2.from_model import system_from_model
             from symclosure.order2.second_order import certify_second_order, second_order_summary
 
-            system = system_from_model(model, parse_assignments(args.at, f"{args.file}: --at"))
+            _log.info("first order is undetermined: order 2 from the model's shapes")
+            system = system_from_model(model, parse_assignments([f"{k}={v}" for k, v in configuration.items()]))
             second = certify_second_order(system, order=args.series_order)
+            _log.info("order 2: %s", getattr(second, "verdict", "undecided"))
             if args.json:
-                print(json.dumps(second.to_json(), indent=2))
+                print(json.dumps({**second.to_json(), "model": model_block(args.file, model, configuration, digest)},
+                                 indent=2))
             else:
-                title = f"{args.file}: {model.name} (order 2 from the model's shapes; variables are displacements)"
+                title = "\n".join([f"{args.file}: {model.name} (order 2 from the model's shapes; variables are "
+                                    "displacements)", *header])
                 from symclosure.core.certificate import Undecided
-                from symclosure.report import undecided_summary
 
                 print(undecided_summary(second, title) if isinstance(second, Undecided)
                       else second_order_summary(second, title))
             return 0
     if args.json:
-        print(json.dumps(result.to_json(), indent=2))
+        out = result.to_json()
+        if result.decided:
+            out["M"] = entries
+        if model is not None and result.decided:
+            out["model"] = model_block(args.file, model, configuration, digest)
+        print(json.dumps(out, indent=2))
     else:
-        from symclosure.report import summary, undecided_summary
-
         title = f"{args.file}" + (f": {src.title}" if src.title else "")
-        print(summary(result, title) if result.decided else undecided_summary(result, title))
+        if model is not None and not result.decided:
+            title += "\n" + configuration_line(configuration)
+        print(summary(result, title, header) if result.decided else undecided_summary(result, title))
     return 0

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["add_at", "add_json"]
+__all__ = ["add_at", "add_json", "add_place"]
 
 
 def add_at(parser, what: str = "a hand model", example: str = "theta_1_1=30deg, x_1=-1/2") -> None:
@@ -15,3 +15,11 @@ def add_at(parser, what: str = "a hand model", example: str = "theta_1_1=30deg, 
 def add_json(parser) -> None:
     """``--json``: one JSON object on standard output instead of the summary."""
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
+
+
+def add_place(parser) -> None:
+    """``--place NAME[,NAME]``: solve these coordinates so that the geometric contacts touch (docs/geometry.rst)."""
+    parser.add_argument("--place", action="append", default=[], metavar="NAME",
+                        help="hand models with contacts given by geometry: solve for these coordinates (e.g. u_x, "
+                             "x_1, or pose: the object's studied motions) so that the contacts depending on them "
+                             "touch, exactly; several roots: the nearest to the configuration")

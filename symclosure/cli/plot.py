@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from symclosure.cli.options import add_place
 from symclosure.limits import PLOT_STEP
 
 HELP = "forbidden half-spaces and permitted cones for g <= 3 (Figs. 8-13)"
@@ -12,6 +13,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("file", help="a constraint-system file (docs/higher_order.rst) or a model file")
     parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
                         help="configuration to draw (exact values, e.g. u_x=1/2)")
+    add_place(parser)
     parser.add_argument("-o", "--output", action="append", required=True, metavar="FILE",
                         help="output file, .png or .pdf (repeat for both)")
     parser.add_argument("--no-neighbours", action="store_true", help="draw w0 only, not the §V neighbours")
@@ -19,6 +21,10 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    if args.place:  # solve the named coordinates so that the contacts touch (model/place.py)
+        from symclosure.model.place import place_assignments
+
+        args.at = place_assignments(args.file, args.at, args.place)
     from symclosure.plot import plot_command
 
     return plot_command(args)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from symclosure.cli.options import add_place
+
 HELP = "print a hand model's derived P, J, S, K, palm rows and M"
 
 
@@ -11,10 +13,15 @@ def add_arguments(parser) -> None:
     parser.add_argument("--at", action="append", default=[], metavar="NAME=VALUE",
                         help="configuration coordinate, e.g. theta_1_1=30deg, x_1=-1/2, theta_2=tan_half:1/3 "
                              "(repeat or separate by commas); defaults to the file's [configuration]")
+    add_place(parser)
     parser.add_argument("--symbolic", action="store_true", help="print only the symbolic matrices")
 
 
 def run(args) -> int:
+    if args.place:  # solve the named coordinates so that the contacts touch (model/place.py)
+        from symclosure.model.place import place_assignments
+
+        args.at = place_assignments(args.file, args.at, args.place)
     from symclosure.model.commands import show_command
 
     return show_command(args)
