@@ -94,6 +94,7 @@ __all__ = [
     "FourBarStage",
     "drive_values",
     "HalfTangent",
+    "JointAngles",
     "actuation_row",
     "h_distances",
     "joint_symbols",
@@ -214,8 +215,27 @@ class FourBarStage:
         object.__setattr__(self, "offset", _angle(self.offset, "FourBarStage.offset"))
 
 
+class JointAngles:
+    """The angle symbols of an n-phalanx driven finger, for a class with ``n`` (eq. 29).
+
+    ``theta`` are the relative joint angles; ``psi`` the n - 1 angles of the drive: the crank
+    directions of a four-bar finger (:math:`\\psi_1 = \\theta_a`) or the idler angles of a tendon
+    finger (:math:`\\psi_n = \\Theta_n`).
+    """
+
+    @property
+    def theta(self) -> tuple[sympy.Symbol, ...]:
+        """Relative joint angles :math:`\\theta_1, \\dots, \\theta_n` (eq. 29)."""
+        return joint_symbols(self.n)[0]
+
+    @property
+    def psi(self) -> tuple[sympy.Symbol, ...]:
+        """The drive's angles :math:`\\psi_1, \\dots, \\psi_{n-1}`."""
+        return joint_symbols(self.n)[1]
+
+
 @dataclass(frozen=True)
-class FourBarFinger:
+class FourBarFinger(JointAngles):
     """A planar finger of n phalanges driven through n - 1 four-bar stages (Fig. 7a).
 
     Parameters
@@ -249,16 +269,6 @@ class FourBarFinger:
     def n(self) -> int:
         """Number of phalanges."""
         return len(self.lengths)
-
-    @property
-    def theta(self) -> tuple[sympy.Symbol, ...]:
-        """Relative joint angles :math:`\\theta_1, \\dots, \\theta_n` (eq. 29)."""
-        return joint_symbols(self.n)[0]
-
-    @property
-    def psi(self) -> tuple[sympy.Symbol, ...]:
-        """Crank directions :math:`\\psi_1 = \\theta_a, \\psi_2, \\dots, \\psi_{n-1}`."""
-        return joint_symbols(self.n)[1]
 
     @classmethod
     def design(cls, lengths, cranks, rockers, offsets, at) -> "FourBarFinger":

@@ -46,7 +46,7 @@ from dataclasses import dataclass
 import sympy
 
 from symclosure.errors import InputError, ShapeError
-from symclosure.model.fourbar import exact_value, joint_symbols
+from symclosure.model.fourbar import JointAngles, exact_value
 
 __all__ = [
     "PulleyFinger",
@@ -58,7 +58,7 @@ __all__ = [
 
 
 @dataclass(frozen=True)
-class PulleyFinger:
+class PulleyFinger(JointAngles):
     """A finger of n phalanges driven by n cable loops (paper's radii r_1..r_{2n}).
 
     Parameters
@@ -84,15 +84,6 @@ class PulleyFinger:
     def n(self) -> int:
         """Number of phalanges."""
         return len(self.radii) // 2
-
-    @property
-    def theta(self) -> tuple[sympy.Symbol, ...]:
-        return joint_symbols(self.n)[0]
-
-    @property
-    def psi(self) -> tuple[sympy.Symbol, ...]:
-        """Idler angles :math:`\\psi_1..\\psi_{n-1}` (:math:`\\psi_n = \\Theta_n`)."""
-        return joint_symbols(self.n)[1]
 
 
 THETA_A = sympy.Symbol("theta_a", real=True)
