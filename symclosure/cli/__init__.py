@@ -28,7 +28,7 @@ from symclosure.errors import CertificateError, SymclosureError
 __all__ = ["COMMANDS", "build_parser", "main"]
 
 #: the subcommands, each a module with ``HELP``, ``add_arguments(parser)`` and ``run(args)``
-COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit", "audit-paper")
+COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit", "audit-paper", "import-urdf")
 
 
 class _Parser(argparse.ArgumentParser):
