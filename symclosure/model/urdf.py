@@ -412,6 +412,9 @@ def _angle_text(c, s, where: str) -> str:
     t = sympy.radsimp(sympy.simplify(s / (1 + c)))
     if t.is_Rational:
         return f"tan_half:{t}"
+    theta = sympy.simplify(sympy.atan2(s, c))  # e.g. the decimal rpy angle itself, 1/2 rad
+    if sympy.simplify(sympy.cos(theta) - c) == 0 and sympy.simplify(sympy.sin(theta) - s) == 0:
+        return _text(theta)
     return f"atan2({_text(s)}, {_text(c)})"
 
 
@@ -437,7 +440,7 @@ def _euler_zyx(R, where: str) -> dict:
 def _check_rotation(R, angles: dict, where: str) -> None:
     from symclosure.model.fingers import rotation
 
-    if not _vzero(list(rotation(**angles) - R), where):  # pragma: no cover - a bug, never a model
+    if not _vzero([sympy.simplify(e) for e in rotation(**angles) - R], where):  # pragma: no cover - a bug
         raise InputError(f"{where}: internal: the written angles {angles} do not give the rotation {R.tolist()}")
 
 

@@ -1,0 +1,348 @@
+"""URDF hands (issue 14 item 9): import-urdf gives the hand-written models' M and verdicts, exactly; bad URDF is refused."""
+
+from pathlib import Path
+
+import pytest
+import sympy
+
+from symclosure import certify
+from symclosure.cli import main
+from symclosure.errors import InputError, LimitError
+from symclosure.model.fingers import rotation
+from symclosure.model.modelfile import load, loads
+from symclosure.model.urdf import import_urdf, model_toml, urdf_to_model
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = Path(__file__).resolve().parent / "data"
+BARRETT_FLAGS = ("theta_1_3=wheel and worm drive:+1", "theta_2_3=wheel and worm drive:+1")
+
+
+def _imported(name, mechanisms=()):
+    text, model, notes = import_urdf(DATA / f"{name}.urdf", DATA / f"{name}_side.toml", mechanisms)
+    return text, model, notes
+
+
+@pytest.fixture(scope="module")
+def barrett():
+    return _imported("barrett_like", BARRETT_FLAGS)[1], load(ROOT / "derivations" / "barrett_like.toml")
+
+
+@pytest.fixture(scope="module")
+def robotiq():
+    return _imported("robotiq_like")[1], load(ROOT / "derivations" / "robotiq_like.toml")
+
+
+def _same_model(imported, written):
+    a, b = imported.matrix, written.matrix
+    assert a.columns == b.columns
+    assert a.matrix.shape == b.matrix.shape
+    assert (a.matrix - b.matrix).applyfunc(sympy.simplify) == sympy.zeros(*a.matrix.shape)  # symbolic M, exact
+    Ma, Mb = a.at(imported.configuration), b.at(written.configuration)
+    assert Ma == Mb  # M at the configuration, exactly
+    assert str(a.hand_class) == str(b.hand_class)
+    va = certify(Ma, columns=list(a.columns)).verdict
+    vb = certify(Mb, columns=list(b.columns)).verdict
+    assert va == vb
+    return Ma, va
+
+
+def test_barrett_like_urdf_gives_the_hand_written_model(barrett):
+    M, verdict = _same_model(*barrett)
+    assert M.shape == (13, 12)
+    assert verdict.value == "not-form-closed"  # derivations/README.md
+
+
+def test_robotiq_like_urdf_gives_the_hand_written_model(robotiq):
+    M, verdict = _same_model(*robotiq)
+    assert verdict.value == "not-form-closed"
+
+
+def test_robotiq_like_verdict_by_an_independent_calculation(robotiq):
+    """13 rows over g = 15 columns, of rank 13: M w = (1, ..., 1) is solvable, so w is strictly feasible (eq. 36)."""
+    written = robotiq[1]
+    M = sympy.Matrix(written.matrix.at(written.configuration))
+    assert M.shape == (13, 15) and M.rank() == 13
+    ones = sympy.ones(13, 1)
+    w, params = M.gauss_jordan_solve(ones)
+    w = w.subs({p: 0 for p in params})
+    assert M * w == ones and any(x != 0 for x in w)
+    assert 9 + 1 + 3 < 6 + 9 + 1  # eq. 54: n_u + n_c < n_p + d + 1, no first-order form-closure possible
+    result = certify(M, columns=list(written.matrix.columns))
+    assert result.verdict.value == "not-form-closed"
+    assert all(v > 0 for v in M * sympy.Matrix(result.certificate.motion))
+
+
+def test_cli_writes_a_model_that_loads_back(tmp_path, capsys):
+    out = tmp_path / "barrett.toml"
+    argv = ["import-urdf", str(DATA / "barrett_like.urdf"), "--side", str(DATA / "barrett_like_side.toml")]
+    for m in BARRETT_FLAGS:
+        argv += ["--mechanism", m]
+    assert main(argv + ["-o", str(out)]) == 0
+    assert "3 fingers, 6 joints, 7 contacts" in capsys.readouterr().out
+    m = load(out)
+    ref = load(ROOT / "derivations" / "barrett_like.toml")
+    assert m.matrix.at(m.configuration) == ref.matrix.at(ref.configuration)
+    assert len(m.grasp.hand.transmission.unidirectional) == 6
+    text = out.read_text()
+    assert 'rotation = { z = "tan_half:2", x = "90 deg" }' in text  # exact angles, as written by hand
+
+
+def test_cli_notes_skipped_meshes(tmp_path, capsys):
+    out = tmp_path / "r.toml"
+    assert main(["import-urdf", str(DATA / "robotiq_like.urdf"), "--side", str(DATA / "robotiq_like_side.toml"),
+                 "-o", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "link 'f1_proximal': collision 1: a mesh, skipped" in err
+    assert "a mesh, skipped" in out.read_text()  # and in the file's header
+
+
+def test_collisions_become_pads():
+    _, model, _ = _imported("barrett_like", BARRETT_FLAGS)
+    text = _imported("barrett_like", BARRETT_FLAGS)[0]
+    assert 'pads = [{ name = "pad_1", phalanx = 2, kind = "flat", from = ["0", "0"], to = ["2", "0"] }]' in text
+    assert 'center = ["7/4", "0"], radius = "1/4"' in text  # the sphere at 1.75 along the phalanx: exact
+    assert [f.lengths for f in model.grasp.hand.fingers] == [(3, 2)] * 3  # the tip: the far end of the pads
+
+
+# --------------------------------------------------------------------------- small URDFs written here
+
+SIDE_JAWS = {"object": {"motions": ["u_x"]},
+             "contacts": [{"name": "left", "finger": "f1", "phalanx": 1, "location": 0, "normal": [1, 0, 0]},
+                          {"name": "right", "finger": "f2", "phalanx": 1, "location": 0, "normal": [-1, 0, 0]}],
+             "configuration": {"u_x": 0, "x_1": -1, "x_2": 1}}
+
+
+def _jaws(mimic='<mimic joint="x_1" multiplier="-1"/>', extra=""):
+    return f"""<robot name="jaws">
+  <link name="palm"/> <link name="jaw1"/> <link name="jaw2"/>
+  <joint name="x_1" type="prismatic"><parent link="palm"/><child link="jaw1"/>
+    <origin xyz="0 0 0"/><axis xyz="1 0 0"/></joint>
+  <joint name="x_2" type="prismatic"><parent link="palm"/><child link="jaw2"/>
+    <origin xyz="0 0 0"/><axis xyz="1 0 0"/>{mimic}</joint>{extra}
+</robot>"""
+
+
+HAND_WRITTEN_JAWS = """
+[object]
+motions = ["u_x"]
+[[fingers]]
+name = "f1"
+joints = [{ name = "x_1", kind = "prismatic" }]
+lengths = [0]
+[[fingers]]
+name = "f2"
+joints = [{ name = "x_2", kind = "prismatic" }]
+lengths = [0]
+[[contacts]]
+finger = "f1"
+phalanx = 1
+location = 0
+normal = [1, 0, 0]
+[[contacts]]
+finger = "f2"
+phalanx = 1
+location = 0
+normal = [-1, 0, 0]
+[[transmission.members]]
+name = "gears"
+control = "locked"
+[[transmission.links]]
+from = "gears"
+to = "x_2"
+ratio = 1
+[[transmission.links]]
+from = "gears"
+to = "x_1"
+ratio = 1
+[[transmission.unidirectional]]
+at = "x_1"
+kind = "wheel and worm drive"
+direction = 1
+[configuration]
+u_x = 0
+x_1 = -1
+x_2 = 1
+"""
+
+
+def _load(data):
+    return loads(model_toml(data), "imported.toml")
+
+
+def test_mimic_joint_is_a_locked_coupling():
+    """x_2 = -x_1 (a parallel gripper's gears): the equality x_2' + x_1' = 0 as two opposite rows of M."""
+    data, notes = urdf_to_model(_jaws(), "jaws.urdf", SIDE_JAWS, ["x_1=wheel and worm drive:+1"])
+    assert data["transmission"]["members"] == [{"name": "mimic_x_2", "control": "locked"}]
+    assert data["transmission"]["links"][1] == {"from": "mimic_x_2", "to": "x_1", "kind": "ratio", "ratio": "1"}
+    a, b = _load(data), loads(HAND_WRITTEN_JAWS, "jaws.toml")
+    Ma, Mb = a.matrix.at(a.configuration), b.matrix.at(b.configuration)
+    assert Ma == Mb
+    assert sorted(map(tuple, Ma.tolist())) == sorted([(1, -1, 0), (-1, 0, 1), (0, 1, 1), (0, -1, -1), (0, 1, 0)])
+    assert certify(Ma).verdict == certify(Mb).verdict
+    assert certify(Ma).verdict.value == "form-closed"  # the coupled jaws with one worm hold the object
+
+
+def test_mimic_multiplier_and_offset_are_exact():
+    data, notes = urdf_to_model(_jaws('<mimic joint="x_1" multiplier="-0.3" offset="0.1"/>'), "jaws.urdf",
+                                {**SIDE_JAWS, "configuration": {"x_1": -1, "x_2": "2/5"}})
+    assert data["transmission"]["links"][1]["ratio"] == "3/10"
+    assert any("mimic offset 1/10" in n for n in notes)
+
+
+def test_configuration_against_the_mimic_is_refused():
+    with pytest.raises(InputError, match=r"side\.toml: configuration: x_2 = 1/2 but the URDF's mimic needs "
+                                         r"x_2 = -1\*x_1 \+ 0 = 1$"):
+        urdf_to_model(_jaws(), "jaws.urdf", {**SIDE_JAWS, "configuration": {"x_1": -1, "x_2": "1/2"}},
+                      side_path="side.toml")
+
+
+def _finger(joint2='<origin xyz="2 0 0"/><axis xyz="0 0 1"/>', first='<origin xyz="0.1 0 0" rpy="0 0 0"/>',
+            collisions="", types=("revolute", "revolute"), more=""):
+    return f"""<robot name="one">
+  <link name="palm"/> <link name="p1"/> <link name="p2">{collisions}</link>
+  <joint name="a" type="{types[0]}"><parent link="palm"/><child link="p1"/>{first}<axis xyz="0 0 1"/></joint>
+  <joint name="b" type="{types[1]}"><parent link="p1"/><child link="p2"/>{joint2}</joint>{more}
+</robot>"""
+
+
+SIDE_ONE = {"object": {"motions": "planar"},
+            "contacts": [{"finger": "f1", "phalanx": 1, "location": 1}, {"finger": "f1", "phalanx": 2, "location": 0}]}
+
+
+def test_decimals_are_exact_never_floats():
+    data, _ = urdf_to_model(_finger(first='<origin xyz="0.1 -1.5e-3 0"/>'), "one.urdf", SIDE_ONE)
+    f = data["fingers"][0]
+    assert f["base"]["position"] == ["1/10", "-3/2000", "0"]
+    assert f["lengths"][0] == "2"
+
+
+def test_rpy_angles_are_exact_radians():
+    """rpy = 0 0 0.5 is the angle 1/2 rad exactly: the base rotation is R_z(1/2), transcendental, never rounded."""
+    data, _ = urdf_to_model(_finger(first='<origin xyz="0 0 0" rpy="0 0 0.5"/>'), "one.urdf", SIDE_ONE)
+    m = _load(data)
+    R = m.grasp.hand.fingers[0].base_rotation
+    assert (R - rotation(z=sympy.Rational(1, 2))).applyfunc(sympy.simplify) == sympy.zeros(3, 3)
+
+
+def test_pads_from_sphere_cylinder_and_box():
+    coll = """
+    <collision name="ball"><origin xyz="0.5 0.25 0"/><geometry><sphere radius="0.25"/></geometry></collision>
+    <collision name="disc"><origin xyz="1 0 0"/><geometry><cylinder radius="0.5" length="0.2"/></geometry></collision>
+    <collision name="slab"><origin xyz="0.75 -0.1 0"/><geometry><box size="1.5 0.2 0.3"/></geometry></collision>"""
+    data, _ = urdf_to_model(_finger(collisions=coll), "one.urdf", SIDE_ONE)
+    pads = data["fingers"][0]["pads"]
+    assert pads == [
+        {"name": "ball", "phalanx": 2, "kind": "rounded", "center": ["1/2", "1/4"], "radius": "1/4"},
+        {"name": "disc", "phalanx": 2, "kind": "rounded", "center": ["1", "0"], "radius": "1/2"},
+        {"name": "slab", "phalanx": 2, "kind": "flat", "from": ["0", "0"], "to": ["3/2", "0"]},
+    ]
+    assert data["fingers"][0]["lengths"] == ["2", "3/2"]  # the tip: the far end of the pads
+    _load(data)  # a valid model file
+
+
+def test_side_file_names_fingers_and_tips():
+    side = {**SIDE_ONE, "fingers": [{"joint": "a", "name": "index", "tip": "5/2"}],
+            "contacts": [{"finger": "index", "phalanx": 2, "location": 2}]}
+    data, _ = urdf_to_model(_finger(), "one.urdf", side)
+    assert data["fingers"][0]["name"] == "index" and data["fingers"][0]["lengths"] == ["2", "5/2"]
+
+
+def _refused(text, match, side=SIDE_ONE, exc=InputError, **kw):
+    with pytest.raises(exc) as info:
+        urdf_to_model(text, "hand.urdf", side, **kw)
+    msg = str(info.value)
+    assert "\n" not in msg and msg.startswith("hand.urdf") or msg.startswith("side"), msg
+    assert match in msg, msg
+
+
+@pytest.mark.parametrize("text, match", [
+    ("<robot><link name='palm'/>", "hand.urdf: not valid XML"),
+    ("<hand/>", "hand.urdf: the root element is <hand>; expected <robot>"),
+    ('<!DOCTYPE r [<!ENTITY x "y">]><robot/>', "hand.urdf: has a DOCTYPE"),
+    (_finger().replace('<child link="p2"/>', '<child link="p9"/>'),
+     "hand.urdf: joint 'b': child link 'p9' is not a <link> of the file"),
+    (_finger().replace('<parent link="p1"/>', ""), "hand.urdf: joint 'b': missing <parent link=\"...\"/>"),
+    (_finger(types=("floating", "revolute")), "joint 'a': type 'floating' is not supported"),
+    (_finger(types=("revolute", "planar")), "joint 'b': type 'planar' is not supported"),
+    (_finger(more='<joint name="c" type="fixed"><parent link="palm"/><child link="p2"/></joint>'),
+     "link 'p2' is the child of joints 'b' and 'c': a closed loop, which URDF cannot hold"),
+    (_finger(more='<joint name="c" type="revolute"><parent link="p2"/><child link="palm"/></joint>'),
+     "every link is the child of a joint: the joints form a cycle"),
+    (_finger(more='<link name="q1"/><link name="q2"/><joint name="c" type="fixed"><parent link="q1"/>'
+                  '<child link="q2"/></joint><joint name="d" type="fixed"><parent link="q2"/><child link="q1"/></joint>'),
+     "links 'q1', 'q2' form a cycle of joints"),
+    (_finger(more='<link name="stray"/>'), "several root links ('palm', 'stray')"),
+    (_finger('<origin xyz="2 0 0"/><axis xyz="0 1 1"/>'), "joint 'b': axis (0, sqrt(2)/2, sqrt(2)/2) is not parallel"),
+    (_finger('<origin xyz="2 0 0"/><axis xyz="0 0 -1"/>'), "joint 'b': axis (0, 0, -1) is opposite"),
+    (_finger('<origin xyz="2 0.5 0"/><axis xyz="0 0 1"/>',
+             first='<origin xyz="0 0 0"/>', more='<link name="p3"/><joint name="c" type="revolute"><parent link="p2"/>'
+             '<child link="p3"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>'),
+     "joint 'c': origin (3, 1/2, 0) is not on the finger's line"),
+    (_finger('<origin xyz="2 0 0"/><axis xyz="0 0 0"/>'), "joint 'b': axis 0 0 0; expected a nonzero direction"),
+    (_finger('<origin xyz="2 0 zero"/><axis xyz="0 0 1"/>'), "joint 'b': origin: xyz: 'zero' is not a decimal number"),
+    (_finger('<origin xyz="1/2 0 0"/><axis xyz="0 0 1"/>'), "joint 'b': origin: xyz: '1/2' is not a decimal number"),
+    (_finger('<origin xyz="2 0"/><axis xyz="0 0 1"/>'), "joint 'b': origin: xyz='2 0'; expected three decimal numbers"),
+    (_finger('<origin xyz="2 0 0"/><axis xyz="0 0 1"/><mimic joint="zz"/>'),
+     "joint 'b': mimics 'zz', which is not a <joint> of the file"),
+    (_finger(more='<link name="p3"/><joint name="c" type="revolute"><parent link="p1"/><child link="p3"/>'
+                  '<origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>'),
+     "link 'p1' carries moving joints 'b', 'c': a finger is a serial chain"),
+    (_finger(collisions='<collision><origin xyz="3 0 0"/><geometry><sphere radius="1"/></geometry></collision>',
+             more='<link name="p3"/><joint name="c" type="revolute"><parent link="p2"/><child link="p3"/>'
+                  '<origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>'),
+     "collision 'p2_1' on phalanx 2 of finger f1: x = 3 is outside the phalanx (0 <= x <= 1)"),
+    (_finger(collisions='<collision><origin xyz="1 0 0" rpy="0 0 0.5"/><geometry><box size="1 1 1"/></geometry>'
+                        '</collision>'),
+     "link 'p2': collision 1: a box whose edges are not along the phalanx's axes"),
+    (_finger(collisions='<collision><origin xyz="1 0 0.5"/><geometry><sphere radius="1"/></geometry></collision>'),
+     "link 'p2': collision 1: its centre is 1/2 off the finger's plane"),
+    (_finger(collisions='<collision><geometry><sphere radius="-1"/></geometry></collision>'),
+     "link 'p2': collision 1: sphere radius -1; expected positive sizes"),
+    (_finger(more='<transmission name="t"><actuator name="m"/><actuator name="n"/><joint name="a"/></transmission>'),
+     "transmission 't': 2 named actuators"),
+    (_finger(more='<transmission name="t"><actuator name="m"/><joint name="q"/></transmission>'),
+     "transmission 't': joint 'q' is not a moving <joint> of the file"),
+    (_finger().replace('name="a"', 'name="u_x"'), "joint 'u_x': the name is a coordinate of the model"),
+])
+def test_bad_urdf_is_refused_in_one_line(text, match):
+    _refused(text, match)
+
+
+def test_exponents_are_bounded():
+    _refused(_finger('<origin xyz="2e40 0 0"/><axis xyz="0 0 1"/>'), "MAX_DECIMAL_EXPONENT = 30", exc=LimitError)
+
+
+def test_palm_moved_by_a_joint_is_refused():
+    _refused(_finger(), "the palm 'p1' is moved by joint 'a'", side={**SIDE_ONE, "palm": "p1"})
+
+
+def test_side_file_errors():
+    _refused(_finger(), "side.toml: unknown key 'joints'", side={**SIDE_ONE, "joints": []}, side_path="side.toml")
+    _refused(_finger(), "hand.urdf: a model needs the grasp's [object] and [[contacts]]", side={})
+    _refused(_finger(), "side.toml: fingers: joint 'b' does not start a finger; the fingers start at 'a'", side_path="side.toml",
+             side={**SIDE_ONE, "fingers": [{"joint": "b", "name": "x"}]})
+    _refused(_finger(), "side.toml: fingers[0]: expected { joint", side_path="side.toml",
+             side={**SIDE_ONE, "fingers": [{"name": "x"}]})
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["--mechanism", "a=worm"], "--mechanism 'a=worm': expected NODE=KIND:DIRECTION"),
+    (["--mechanism", "nowhere=worm:+1"], "nowhere"),
+    ([], "a model needs the grasp's [object] and [[contacts]]"),
+])
+def test_cli_bad_input_exits_2_with_one_line(tmp_path, capsys, argv, match):
+    urdf = tmp_path / "one.urdf"
+    urdf.write_text(_finger())
+    side = tmp_path / "side.toml"
+    side.write_text('[object]\nmotions = "planar"\n[[contacts]]\nfinger = "f1"\nphalanx = 1\nlocation = 1\n')
+    out = tmp_path / "out.toml"
+    args = ["import-urdf", str(urdf), "-o", str(out)] + ([] if not argv else ["--side", str(side)]) + argv
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and match in err, err
+    assert not out.exists()
+
+
+def test_cli_refuses_a_missing_file(tmp_path, capsys):
+    assert main(["import-urdf", str(tmp_path / "none.urdf"), "-o", str(tmp_path / "o.toml")]) == 2
+    assert "none.urdf: no such file; expected a URDF file" in capsys.readouterr().err
