@@ -1,27 +1,38 @@
-"""``symclosure check REPORT.json --matrix FILE | --system FILE``: re-verify a saved certificate.
+"""``symclosure check REPORT.json [--matrix FILE | --system FILE | --model MODEL]``: re-verify a saved certificate.
 
 The verdict is re-proved by :mod:`symclosure.verify`, which shares no code
 with the solver, and every input (the report, the matrix file, the
 constraint-system file) is read by the verifier's own readers
-(:mod:`symclosure.verify.inputs`). One exception, said in the output: a
-``[planar_body]`` system file's functions come from the derivation code
-(:mod:`symclosure.order2.curvature`), which the verifier does not have.
+(:mod:`symclosure.verify.inputs`). A report of ``certify MODEL --json``
+embeds M (and the model's name, sha256 and configuration): without
+``--matrix`` it is checked against that M. Two exceptions, said in the
+output: ``--model MODEL`` re-derives M (or, for an order-2 report, the
+constraint functions) from the model with the derivation code
+(:mod:`symclosure.model`), which the verifier does not have, and compares it
+with the report's; a ``[planar_body]`` system file's functions come from the
+derivation code (:mod:`symclosure.order2.curvature`).
 
-Exit status: 0 verified, 1 the certificate fails, 2 unusable input (a wrong
-kind of report for the option given, an unreadable file, a limit exceeded).
+Exit status: 0 verified, 1 the certificate fails (or the model's M is not
+the report's), 2 unusable input (a wrong kind of report or file for the
+option given, an unreadable file, a limit exceeded).
 """
 
 from __future__ import annotations
 
-from symclosure.errors import InputError
+from symclosure.errors import InputError, SymclosureError
 
-HELP = "re-verify a saved certificate (JSON from certify --json)"
+HELP = ("re-verify a saved certificate (JSON from certify --json) with the independent verifier: against the M it "
+        "embeds, a matrix file, a constraint system, or M re-derived from a hand model")
 
 
 def add_arguments(p) -> None:
     p.add_argument("certificate", help="the JSON report written by 'symclosure certify --json'")
-    p.add_argument("--matrix", help="the matrix file the certificate is about")
+    p.add_argument("--matrix", help="the matrix file (.json or .csv) the certificate is about (default: the M "
+                                    "embedded in the report)")
     p.add_argument("--system", help="for an order-2 report: the constraint-system file it is about")
+    p.add_argument("--model", help="the hand model (.toml) the report was made from: also re-derives M (with the "
+                                   "derivation code, not the independent verifier) and says whether it is the "
+                                   "report's")
 
 
 def _read(reader, *args):
@@ -43,33 +54,224 @@ def _kind(report) -> str:
 
 def run(args) -> int:
     where = args.certificate
-    if args.system is not None and args.matrix is not None:
-        raise InputError(f"{where}: give either --matrix (a first-order report) or --system (an order-2 report), not both")
+    given = [f"--{k}" for k in ("matrix", "system", "model") if getattr(args, k, None) is not None]
+    if len(given) > 1:
+        raise InputError(f"{where}: give one of --matrix (a matrix file), --system (a constraint system) or --model "
+                         f"(a hand model), not {' and '.join(given)}")
+    if args.matrix is not None and str(args.matrix).lower().endswith(".toml"):
+        raise InputError(f"{where}: --matrix {args.matrix}: a .toml file is a hand model or a constraint system, not a "
+                         f"matrix file (.json or .csv); give --model {args.matrix} for a hand model (M is re-derived "
+                         f"from it) or --system {args.matrix} for a constraint system")
     if args.system is not None:  # an order-2 report about a constraint system
         return check_system(args)
-    if args.matrix is None:
-        raise InputError(f"{where}: give the matrix file (--matrix FILE) or the constraint system (--system FILE)")
-    from symclosure.verify.inputs import read_json, read_matrix
-    from symclosure.verify.rational import check_report
+    from symclosure.verify.inputs import read_json
 
     report = _read(read_json, where, "a JSON report (from certify --json)")
+    if getattr(args, "model", None) is not None:
+        return check_model(args, report)
     if _kind(report) == "order 2":
+        if args.matrix is None:  # the functions written in the report (and its model block, if any)
+            return check_system(args)
         raise InputError(f"{where}: an order-2 report (about a constraint system); --matrix expects a first-order "
                          "report about a matrix: give --system FILE.toml instead")
-    src = _read(read_matrix, args.matrix)
+    if args.matrix is None:
+        return _check_embedded(where, report)
+    return _check_matrix_file(where, report, args.matrix)
+
+
+def _check_matrix_file(where, report, path) -> int:
+    from symclosure.verify.fields import same_matrix
+    from symclosure.verify.inputs import read_matrix
+    from symclosure.verify.rational import check_report
+
+    src = _read(read_matrix, path)
     result = check_report([list(row) for row in src.rows], report)
     problems = list(result.problems)
     if result.ok:
         for key, names in (("columns", src.column_names), ("rows", src.row_names)):
             if names is not None and isinstance(report.get(key), list) and list(names) != report[key]:
-                problems.append(f"the report's {key} names differ from those of {args.matrix}")
+                problems.append(f"the report's {key} names differ from those of {path}")
+        if "M" in report:  # shape and entries already checked by verify.fields
+            differ = same_matrix(report["M"], [list(row) for row in src.rows])
+            if differ:
+                problems.append(f"the M embedded in the report is not the matrix of {path} ({differ})")
     if not problems:
-        print(f"{where}: certificate verified against {args.matrix}: {report.get('verdict')}")
+        print(f"{where}: certificate verified against {path}: {report.get('verdict')}")
         for line in result.checked:
             print(f"  checked: {line}")
         return 0
-    print(f"{where}: certificate FAILS against {args.matrix}: {'; '.join(problems)}")
+    print(f"{where}: certificate FAILS against {path}: {'; '.join(problems)}")
     return 1
+
+
+def _model_line(report) -> str | None:
+    """The report's model block in one line (already checked by verify.fields.check_model), or None."""
+    m = report.get("model") if isinstance(report, dict) else None
+    if not isinstance(m, dict):
+        return None
+    conf = m.get("configuration") or {}
+    at = ", ".join(f"{k} = {v}" for k, v in conf.items()) if isinstance(conf, dict) else "?"
+    return (f"  model: {m.get('name')} ({m.get('file', 'file not named')}, sha256 {m.get('sha256')}) "
+            f"at {at or 'no coordinates'}")
+
+
+def _check_embedded(where, report) -> int:
+    """``check REPORT``: the certificate against the M the report embeds (verifier only)."""
+    from symclosure.verify.fields import embedded_matrix
+    from symclosure.verify.rational import check_report
+
+    if not isinstance(report, dict) or "M" not in report:
+        raise InputError(f"{where}: the report embeds no M (it was made before reports embedded M); give the matrix "
+                         "file (--matrix FILE), the hand model (--model FILE.toml) or, for an order-2 report, the "
+                         "constraint system (--system FILE)")
+    try:
+        M = embedded_matrix(report)
+    except ValueError as exc:
+        print(f"{where}: certificate FAILS: {exc}")
+        return 1
+    result = check_report(M, report)
+    if not result.ok:
+        print(f"{where}: certificate FAILS against the M embedded in the report: {'; '.join(result.problems)}")
+        return 1
+    print(f"{where}: certificate verified against the M embedded in the report: {report.get('verdict')}")
+    line = _model_line(report)
+    if line:
+        print(line)
+        print("  note: that this M is the model's is not checked here: give --model FILE.toml (it re-derives M "
+              "with the derivation code)")
+    for item in result.checked:
+        print(f"  checked: {item}")
+    return 0
+
+
+def _clip(text, width: int = 60) -> str:
+    text = str(text)
+    return text if len(text) <= width else f"{text[:width]}... ({len(text)} characters)"
+
+
+def _same_exact(a: str, b: str, what: str) -> bool:
+    """Whether two exact entries are equal: as text, as rationals, else by the sign oracle (derivation side)."""
+    from symclosure.exact.parse import parse_expression
+    from symclosure.exact.sign import is_zero
+    from symclosure.verify.fields import same_matrix
+
+    if same_matrix([[a]], [[b]]) is None:
+        return True
+    try:
+        return is_zero(parse_expression(a, what) - parse_expression(b, what), what)
+    except (SymclosureError, ValueError, TypeError):
+        return False  # not proved equal
+
+
+def check_model(args, report) -> int:
+    """``check REPORT --model MODEL``: the certificate by the verifier, then M re-derived and compared.
+
+    The report's certificate is checked against the M it embeds; M is
+    re-derived from the model at the report's configuration with the
+    derivation code and must equal it. A report without an embedded M (an
+    older one) is checked against M derived at the model's own configuration.
+    """
+    from symclosure.cli.certify import load_model
+    from symclosure.core.certificate import format_number
+    from symclosure.verify.fields import check_model as check_model_block
+    from symclosure.verify.rational import check_report
+
+    where, path = args.certificate, args.model
+    if not str(path).lower().endswith(".toml"):
+        raise InputError(f"{where}: --model {path}: expected a hand model (.toml); for a matrix file give --matrix "
+                         f"{path}")
+    if _kind(report) == "order 2":
+        return _check_model_system(args, report)
+    block = report.get("model") if isinstance(report, dict) else None
+    if block is not None:
+        problem = check_model_block(block)
+        if problem:
+            print(f"{where}: certificate FAILS: {problem}")
+            return 1
+    embedded = isinstance(report, dict) and "M" in report
+    conf = block["configuration"] if block is not None else {}
+    model, conf_used, digest, M, _, _ = load_model(path, [f"{k}={v}" for k, v in conf.items()])
+    derived = [[format_number(M[i, j]) for j in range(M.cols)] for i in range(M.rows)]
+    at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
+    result = check_report(report["M"] if embedded else derived, report)
+    against = "the M embedded in the report" if embedded else f"M derived from {path} at its [configuration] ({at})"
+    if not result.ok:
+        print(f"{where}: certificate FAILS against {against}: {'; '.join(result.problems)}")
+        return 1
+    print(f"{where}: certificate verified against {against}: {report.get('verdict')}")
+    for item in result.checked:
+        print(f"  checked: {item}")
+    status = 0
+    if embedded:
+        rows_e = report["M"]
+        differ = None
+        if len(rows_e) != len(derived) or any(len(a) != len(b) for a, b in zip(rows_e, derived)):
+            differ = f"{len(derived)} x {M.cols} against the report's {len(rows_e)} x {len(rows_e[0])}"
+        else:
+            for i, (ra, rb) in enumerate(zip(rows_e, derived)):
+                j = next((j for j, (a, b) in enumerate(zip(ra, rb))
+                          if not _same_exact(a, b, f"M[{i}][{j}]")), None)
+                if j is not None:
+                    differ = f"entry [{i}][{j}] is {_clip(rb[j])} in the model, {_clip(ra[j])} in the report"
+                    break
+        if differ:
+            print(f"  M re-derived from {path} at {at}: NOT the report's M ({differ})")
+            status = 1
+        else:
+            print(f"  M re-derived from {path} at {at}: equal to the report's M")
+    else:
+        print(f"  note: the report embeds no M or configuration (made before they were embedded): M was derived "
+              f"from {path} at its [configuration]")
+    print("  note: M comes from the model through symclosure's derivation code (symclosure.model), not from the "
+          "independent verifier")
+    if block is not None:
+        if block["sha256"] != digest:
+            print(f"  note: {path} is not the file the report was made from (sha256 {digest}, the report's "
+                  f"{block['sha256']})")
+        else:
+            print(f"  model file: sha256 {digest}, as in the report")
+        if block["name"] != model.name:
+            print(f"  note: the model is named {model.name!r}, the report's {block['name']!r}")
+    if status:
+        print(f"{where}: FAILS: the report is not about {path} at {at} (its M differs)")
+    return status
+
+
+def _check_model_system(args, report) -> int:
+    """``check ORDER2-REPORT --model MODEL``: the functions re-derived from the model's shapes, then the verifier."""
+    from symclosure.cli.certify import load_model
+    from symclosure.model.modelfile import parse_assignments
+    from symclosure.order2.from_model import system_from_model
+    from symclosure.verify.fields import check_model as check_model_block
+    from symclosure.verify.order2 import check_second_order_report
+
+    where, path = args.certificate, args.model
+    block = report.get("model")
+    if block is not None:
+        problem = check_model_block(block)
+        if problem:
+            print(f"{where}: certificate FAILS: {problem}")
+            return 1
+    conf = block["configuration"] if block is not None else {}
+    model, conf_used, digest, _, _, _ = load_model(path, [f"{k}={v}" for k, v in conf.items()])
+    system = system_from_model(model, parse_assignments([f"{k}={v}" for k, v in conf_used.items()]))
+    rest = {k: v for k, v in report.items() if k != "model"}
+    result = check_second_order_report(rest, system.to_json())
+    at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
+    if not result.ok:
+        print(f"{where}: certificate FAILS against the constraint functions of {path} at {at}: "
+              f"{'; '.join(result.problems)}")
+        return 1
+    print(f"{where}: order-{report.get('order')} certificate verified: {report.get('verdict')}, against the "
+          f"constraint functions re-derived from {path} at {at}")
+    for item in result.checked:
+        print(f"  checked: {item}")
+    print("  note: the constraint functions come from the model through symclosure's derivation code "
+          "(symclosure.order2.from_model), not from the independent verifier")
+    if block is not None and block["sha256"] != digest:
+        print(f"  note: {path} is not the file the report was made from (sha256 {digest}, the report's "
+              f"{block['sha256']})")
+    return 0
 
 
 def _where(columns, values) -> str:
@@ -97,6 +299,16 @@ def check_system(args) -> int:
     if _kind(report) == "order 1":
         raise InputError(f"{where}: a first-order report (about a matrix); --system expects an order-2 report "
                          "about a constraint system: give --matrix FILE instead")
+    model_line = None
+    if isinstance(report, dict) and "model" in report:  # made from a hand model: its block, checked here
+        from symclosure.verify.fields import check_model as check_model_block
+
+        problem = check_model_block(report["model"])
+        if problem:
+            print(f"{where}: certificate FAILS: {problem}")
+            return 1
+        model_line = _model_line(report)
+        report = {k: v for k, v in report.items() if k != "model"}
     rep_sys = report.get("system") if isinstance(report, dict) else None
     rep_at = rep_sys.get("at") if isinstance(rep_sys, dict) else None
     system, note = None, "no --system given: only the functions written in the report"
@@ -134,6 +346,10 @@ def check_system(args) -> int:
         print(f"{where}: order-{report.get('order')} certificate verified: {report.get('verdict')} "
               f"at {_where(columns, shown)}")
         print(f"  configuration: {note}")
+        if model_line:
+            print(model_line)
+            print("  note: that these functions are the model's is not checked here: give --model FILE.toml (it "
+                  "re-derives them with the derivation code)")
         if derivation:
             print(f"  note: {derivation}")
         for line in result.checked:

@@ -119,8 +119,8 @@ def test_constraint_system_is_certified_at_order_2_and_rechecked(tmp_path, capsy
     assert report["order"] == 2 and report["verdict"] == "form-closed"
     assert main(["check", str(cert), "--system", system]) == 0
     assert "order-2 certificate verified" in capsys.readouterr().out
-    assert main(["check", str(cert)]) == 2
-    assert "--matrix FILE" in capsys.readouterr().err
+    assert main(["check", str(cert)]) == 0  # against the functions the report holds, and it says so
+    assert "no --system given: only the functions written in the report" in capsys.readouterr().out
 
 
 def test_heuristic_is_for_constraint_systems_only(matrices_dir, capsys):
@@ -152,7 +152,7 @@ def test_check_refuses_a_directory_and_two_targets(matrices_dir, tmp_path, capsy
     assert main(["check", str(tmp_path), "--matrix", str(matrices_dir / "eq47.json")]) == 2
     assert "is a directory" in capsys.readouterr().err
     assert main(["check", "r.json", "--matrix", "m.json", "--system", "s.toml"]) == 2
-    assert "not both" in capsys.readouterr().err
+    assert "not --matrix and --system" in capsys.readouterr().err
 
 
 def test_derive_output_must_be_a_tex_file(tmp_path, capsys):

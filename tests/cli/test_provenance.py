@@ -1,0 +1,195 @@
+"""Reports of `certify MODEL` embed what they certified (issue 14, item 1): the model's name, its sha256,
+the exact configuration and M; `check REPORT` verifies against the embedded M, `check REPORT --model MODEL`
+also re-derives M (derivation code) and compares it."""
+
+import hashlib
+import json
+from pathlib import Path
+
+import pytest
+
+from symclosure.cli import main
+
+DERIVATIONS = Path(__file__).parents[2] / "derivations"
+FIG3C = str(DERIVATIONS / "fig3c.toml")
+FIG3D = str(DERIVATIONS / "fig3d.toml")
+EQ41_M = [["1", "-1", "0"], ["-1", "0", "1"], ["0", "1", "0"], ["0", "0", "-1"]]
+
+
+def _run(capsys, *argv):
+    status = main(list(argv))
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+@pytest.fixture(scope="module")
+def fig3c_report():
+    """The JSON report of `certify fig3c.toml --json` (made once: the model takes seconds to derive)."""
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(["certify", FIG3C, "--json"]) == 0
+    return json.loads(buf.getvalue())
+
+
+def _write(tmp_path, report, name="r.json"):
+    p = tmp_path / name
+    p.write_text(json.dumps(report))
+    return str(p)
+
+
+def test_certify_model_prints_name_configuration_and_m(capsys):
+    status, out, _ = _run(capsys, "certify", FIG3C)
+    assert status == 0
+    lines = out.splitlines()
+    assert lines[0] == f"{FIG3C}: Fig. 3c: geared differential, a worm drive on each jaw"
+    assert lines[1] == "configuration: u_x = 0, x_1 = -1, x_2 = 1"
+    assert lines[2] == "M (eq. 34): 4 rows over (u_x, x_1, x_2)"
+    assert lines[3] == "  ( 1, -1,  0)   contact left (jaw1, phalanx 1)"
+    assert lines[6] == "  ( 0,  0, -1)   unidirectional worm drive 2"
+    assert "weights lambda = (1, 1, 1, 1)" in out and "basis rows 0, 1, 2 (" in out
+    assert "['" not in out and "[[" not in out  # no Python reprs
+
+
+def test_certify_model_at_prints_the_given_configuration(capsys):
+    status, out, _ = _run(capsys, "certify", FIG3D, "--at", "u_x=1/2,x_1=-1/2,x_2=3/2")
+    assert status == 0
+    assert "configuration: u_x = 1/2, x_1 = -1/2, x_2 = 3/2" in out
+    assert "verdict: not-form-closed (order 1)" in out
+
+
+def test_json_embeds_model_name_digest_configuration_and_m(fig3c_report):
+    r = fig3c_report
+    assert r["M"] == EQ41_M  # eq. 41, exact strings as the matrix files write them
+    assert r["model"] == {
+        "name": "Fig. 3c: geared differential, a worm drive on each jaw",
+        "file": FIG3C,
+        "sha256": hashlib.sha256(Path(FIG3C).read_bytes()).hexdigest(),
+        "configuration": {"u_x": "0", "x_1": "-1", "x_2": "1"},
+    }
+
+
+def test_check_without_matrix_uses_the_embedded_m(fig3c_report, tmp_path, capsys):
+    status, out, _ = _run(capsys, "check", _write(tmp_path, fig3c_report))
+    assert status == 0
+    assert "certificate verified against the M embedded in the report: form-closed" in out
+    assert "sha256 " + fig3c_report["model"]["sha256"] in out and "at u_x = 0, x_1 = -1, x_2 = 1" in out
+    assert "give --model FILE.toml" in out  # says what this check does not prove
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda r: r["M"][0].__setitem__(0, "2"), "weights^T M is not zero"),
+    (lambda r: r["M"].pop(), "report says constraints = 4; expected the integer 3"),
+    (lambda r: r["M"][1].__setitem__(2, 1), "the embedded M's entry [1][2] is 1; expected an exact number"),
+    (lambda r: r["model"].__setitem__("sha256", "0" * 63), "model.sha256 must be 64 lowercase hexadecimal digits"),
+    (lambda r: r["model"].__setitem__("extra", 1), "model has the unknown key 'extra'"),
+    (lambda r: r["model"].pop("configuration"), "model has no configuration"),
+    (lambda r: r["model"]["configuration"].__setitem__("x_1", -1), "model.configuration.x_1 must be an exact value"),
+    (lambda r: r["model"]["configuration"].__setitem__("1x", "0"), "has the key '1x'; expected a coordinate name"),
+])
+def test_tampered_embedded_fields_fail(fig3c_report, tmp_path, capsys, edit, message):
+    report = json.loads(json.dumps(fig3c_report))
+    edit(report)
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report))
+    assert status == 1
+    assert "certificate FAILS" in out and message in out
+
+
+def test_check_model_rederives_m_and_says_it_is_derivation_code(fig3c_report, tmp_path, capsys):
+    status, out, _ = _run(capsys, "check", _write(tmp_path, fig3c_report), "--model", FIG3C)
+    assert status == 0
+    assert "M re-derived from" in out and "equal to the report's M" in out
+    assert "derivation code (symclosure.model), not from the independent verifier" in out
+    assert "as in the report" in out  # the file's sha256 is the report's
+
+
+def test_a_consistent_forgery_passes_the_verifier_but_not_the_model(fig3c_report, tmp_path, capsys):
+    """Row 3 doubled and its weight halved: still a valid certificate, but for another M than the model's."""
+    report = json.loads(json.dumps(fig3c_report))
+    report["M"][3] = ["0", "0", "-2"]
+    report["certificate"]["weights"][3] = "1/2"
+    path = _write(tmp_path, report)
+    assert _run(capsys, "check", path)[0] == 0  # the certificate holds for the embedded M
+    status, out, _ = _run(capsys, "check", path, "--model", FIG3C)
+    assert status == 1
+    assert "NOT the report's M (entry [3][2] is -1 in the model, -2 in the report)" in out
+    assert "FAILS: the report is not about" in out
+
+
+def test_check_model_against_another_model_fails(fig3c_report, tmp_path, capsys):
+    status, out, _ = _run(capsys, "check", _write(tmp_path, fig3c_report), "--model", FIG3D)
+    assert status == 1
+    assert "NOT the report's M" in out and "is not the file the report was made from" in out
+
+
+def test_check_matrix_with_a_model_file_says_what_to_give(fig3c_report, tmp_path, capsys):
+    status, _, err = _run(capsys, "check", _write(tmp_path, fig3c_report), "--matrix", FIG3C)
+    assert status == 2 and err.count("\n") == 1
+    assert "a .toml file is a hand model or a constraint system, not a matrix file" in err
+    assert f"give --model {FIG3C}" in err
+
+
+def test_only_one_of_matrix_system_model(fig3c_report, tmp_path, capsys):
+    status, _, err = _run(capsys, "check", _write(tmp_path, fig3c_report), "--model", FIG3C, "--system", FIG3D)
+    assert status == 2 and "not --system and --model" in err
+
+
+def test_old_reports_without_embedded_fields_check_as_before(fig3c_report, matrices_dir, tmp_path, capsys):
+    old = {k: v for k, v in fig3c_report.items() if k not in ("M", "model", "rows")}
+    path = _write(tmp_path, old)
+    status, out, _ = _run(capsys, "check", path, "--matrix", str(matrices_dir / "eq41.json"))
+    assert status == 0 and "certificate verified against" in out
+    status, _, err = _run(capsys, "check", path)
+    assert status == 2 and "the report embeds no M" in err and "--matrix FILE" in err
+    status, out, _ = _run(capsys, "check", path, "--model", FIG3C)
+    assert status == 0 and "the report embeds no M or configuration" in out
+
+
+def test_matrix_file_reports_embed_m_and_it_must_match_the_file(matrices_dir, tmp_path, capsys):
+    eq41 = str(matrices_dir / "eq41.json")
+    status, out, _ = _run(capsys, "certify", eq41, "--json")
+    report = json.loads(out)
+    assert report["M"] == EQ41_M and "model" not in report
+    path = _write(tmp_path, report)
+    assert _run(capsys, "check", path)[0] == 0
+    assert _run(capsys, "check", path, "--matrix", eq41)[0] == 0
+    report["M"][2][0] = "5"  # the embedded M is no longer the file's (the certificate still holds for the file's)
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--matrix", eq41)
+    assert status == 1 and "the M embedded in the report is not the matrix of" in out
+
+
+@pytest.fixture(scope="module")
+def fig3d_order2_report():
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(["certify", FIG3D, "--json"]) == 0
+    return json.loads(buf.getvalue())
+
+
+def test_order2_report_from_a_model_embeds_it_and_checks(fig3d_order2_report, tmp_path, capsys):
+    r = fig3d_order2_report
+    assert r["order"] == 2 and r["verdict"] == "form-closed"
+    assert r["model"]["configuration"] == {"u_x": "0", "x_1": "-1", "x_2": "1"}
+    assert r["model"]["sha256"] == hashlib.sha256(Path(FIG3D).read_bytes()).hexdigest()
+    path = _write(tmp_path, r)
+    status, out, _ = _run(capsys, "check", path)
+    assert status == 0 and "order-2 certificate verified: form-closed" in out and "model: Fig. 3d" in out
+    status, out, _ = _run(capsys, "check", path, "--model", FIG3D)
+    assert status == 0 and "re-derived from" in out
+    assert "derivation code (symclosure.order2.from_model), not from the independent verifier" in out
+    bad = json.loads(json.dumps(r))
+    bad["model"]["sha256"] = "zz"
+    status, out, _ = _run(capsys, "check", _write(tmp_path, bad))
+    assert status == 1 and "model.sha256 must be 64 lowercase hexadecimal digits" in out
+
+
+def test_order2_human_output_shows_configuration_and_m(capsys):
+    status, out, _ = _run(capsys, "certify", FIG3D)
+    assert status == 0
+    assert "configuration: u_x = 0, x_1 = -1, x_2 = 1" in out
+    assert "M (eq. 34): 3 rows over (u_x, x_1, x_2)" in out and "( 0, 5/8, -5/8)   unidirectional actuator" in out
