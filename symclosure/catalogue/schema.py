@@ -10,6 +10,7 @@ the entry and the field.  Files are read through :func:`symclosure.files.read_te
 
 from __future__ import annotations
 
+import difflib
 import json
 import re
 import tomllib
@@ -249,8 +250,19 @@ def loads_catalogue(text: str, *, format: str, path: str = "<string>") -> Catalo
         else:
             raise InputError(f"{path}: unknown catalogue format {format!r}; use 'toml' or 'json'")
     except (tomllib.TOMLDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"{path}: not valid {format.upper()}: {exc}") from exc
+        raise InputError(f"{path}: not valid {format.upper()}: {_clip(str(exc))}") from None
+    except ValueError as exc:  # an integer beyond Python's int/str digit limit (4300 digits)
+        why = ("an integer of more than 4,300 digits (Python's int/str limit)" if "integer string" in str(exc)
+               else _clip(str(exc)))
+        raise InputError(f"{path}: not a readable {format.upper()} catalogue ({why})") from None
+    except RecursionError:
+        raise InputError(f"{path}: not a readable {format.upper()} catalogue (nested too deeply)") from None
     return _catalogue_from_data(data, path)
+
+
+def _clip(text: str, limit: int = 120) -> str:
+    """``text`` cut to ``limit`` characters, so that an error stays one short line."""
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def _refuse_constant(name: str) -> None:
@@ -283,8 +295,8 @@ class _Place:
 
 def _show(value: Any) -> str:
     if isinstance(value, Decimal):
-        return f"the number {value}"
-    return f"{type(value).__name__} {value!r}"
+        return f"the number {_clip(str(value), 40)}"
+    return f"{type(value).__name__} {_clip(repr(value), 80)}"
 
 
 def _catalogue_from_data(data: Any, path: str) -> Catalogue:
@@ -360,10 +372,12 @@ def _hand_from_data(raw: Any, place: _Place) -> Hand:
     if not isinstance(raw, dict):
         raise place.error(None, "a table", raw)
     if isinstance(raw.get("name"), str) and raw["name"].strip():
-        place = _Place(place.path, f"{place.entry} ({raw['name']!r})")
+        place = _Place(place.path, f"{place.entry} ({_clip(repr(raw['name']), 60)})")
     for key in raw:
         if key not in _HAND_FIELDS:
-            raise place.error(key, f"a known field (one of {sorted(_HAND_FIELDS)})", key)
+            near = difflib.get_close_matches(str(key), sorted(_HAND_FIELDS), n=1)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            raise place.error(key, f"a known field of a hand (catalogue/README.md lists them{hint})")
     name = _text(raw, "name", place)
     source = _text(raw, "source", place)
     fields: dict[str, Any] = {}

@@ -46,6 +46,7 @@ __all__ = [
     "positive_step",
     "system_from_text",
     "tidy",
+    "unique_names",
 ]
 
 
@@ -147,9 +148,10 @@ class ConstraintSystem:
         at = self.at if at is None else tuple(at)
         return dict(zip(self.variables, at))
 
-    def moved(self, at) -> ConstraintSystem:
-        """The same constraints at another configuration (values exact)."""
-        at = tuple(exact_value(x, f"w[{j}]") for j, x in enumerate(at))
+    def moved(self, at, where: str = "") -> ConstraintSystem:
+        """The same constraints at another configuration (values exact; errors name ``where`` and the variable)."""
+        pre = f"{where}: " if where else ""
+        at = tuple(exact_value(x, f"{pre}{v}") for v, x in zip(self.variables, at))
         return ConstraintSystem(self.variables, self.constraints, at, self.names, self.name, self.source,
                                 self.notes, self.step, self.relative)
 
@@ -235,7 +237,9 @@ def system_from_text(variables, constraints, at, names=(), *, name: str = "", so
     variables = list(variables)
     for k, v in enumerate(variables):
         if not isinstance(v, str) or not v.isidentifier():
-            raise InputError(f"{pre}variables[{k}] = {v!r}: expected a name (letters, digits, _)")
+            raise InputError(f"{pre}variables[{k}] = {clip(v)}: expected a name (letters, digits, _)")
+    unique_names(variables, f"{pre}variables", "variable")
+    unique_names(names or (), f"{pre}constraint", "constraint", field=".name")
     syms = {v: _symbol(v) for v in variables}
     defs: dict[sympy.Symbol, sympy.Expr] = {}
     names_in_scope = dict(syms)
@@ -267,6 +271,20 @@ def system_from_text(variables, constraints, at, names=(), *, name: str = "", so
     )
     check_active(system, pre)
     return system
+
+
+def unique_names(names, where: str, what: str, field: str = "") -> None:
+    """Refuse, in one line naming the place, a name given twice.
+
+    >>> unique_names(["x", "y", "x"], "f.toml: system.variables", "variable")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: f.toml: system.variables[2]: 'x' is given twice; variable names must be unique
+    """
+    names = list(names)
+    for k, n in enumerate(names):
+        if n in names[:k]:
+            raise InputError(f"{where}[{k}]{field}: {clip(n)} is given twice; {what} names must be unique")
 
 
 def positive_step(value, where: str) -> sympy.Rational:

@@ -11,7 +11,7 @@ import tomllib
 
 from symclosure.errors import InputError
 from symclosure.files import read_text
-from symclosure.order2.constraints import ConstraintSystem, check_table, system_from_text
+from symclosure.order2.constraints import ConstraintSystem, check_table, system_from_text, unique_names
 from symclosure.order2.curvature import planar_body_from_table
 
 __all__ = ["load_system", "loads_system"]
@@ -64,6 +64,7 @@ def loads_system(text: str, path: str = "<string>") -> ConstraintSystem:
     variables = meta["variables"]
     if not isinstance(variables, list) or not variables:
         raise InputError(f"{path}: system.variables: expected a non-empty array of names")
+    unique_names(variables, f"{path}: system.variables", "variable")
     defs = check_table(data.get("definitions", {}), f"{path}: definitions", set(data.get("definitions", {})))
     items = data.get("constraint")
     if not isinstance(items, list) or not items:

@@ -76,11 +76,22 @@ def load_claims(path=None) -> tuple[Claim, ...]:
 
 
 def read_seed(path=None) -> str | None:
-    """The seed text, or None when it is not there (the claims that need it say so)."""
-    path = Path(path) if path is not None else SEED
-    if not path.is_file():
-        return None
-    return read_text(path, "the seed paper as text")
+    """The seed text; without ``path``, None when :data:`SEED` is not there (the claims that need
+    it say so). A ``path`` given (``--seed FILE``) must be readable: anything else is refused.
+
+    >>> read_seed("/nonexistent/seed.txt")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: /nonexistent/seed.txt: no such file; expected the seed paper as text
+    """
+    if path is None:
+        if not SEED.is_file():
+            return None
+        path = SEED
+    text = read_text(path, "the seed paper as text")
+    if not text.strip():
+        raise InputError(f"{path}: the file is empty; expected the seed paper as text")
+    return text
 
 
 def run_claim(claim: Claim, ctx) -> Row:
