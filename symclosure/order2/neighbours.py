@@ -25,6 +25,13 @@ type of grasps" (§V). One finite step ε says nothing about smaller steps, and
 the neighbour is usually not even a feasible configuration. For a proof, use
 :func:`symclosure.order2.second_order.certify_second_order`.
 
+The exact verdict is always the headline (:func:`heuristic_summary` takes it).
+When the heuristic disagrees with it, :func:`disagreement` says why: each
+neighbour records the constraint values :math:`\\varphi_i(w_\\pm)`, and a
+straight-line neighbour with some :math:`\\varphi_i(w_\\pm) < 0` is not a
+configuration the grasp can reach (a contact penetrates at second order), so
+what M says there does not bear on :math:`w_0`.
+
 >>> from symclosure.order2.systemfile import load_system
 >>> h = neighbour_study(load_system("derivations/second_order/fig3d.toml"))
 >>> [(n.sense, n.tends_to_return) for n in h.neighbours], h.conclusion
@@ -48,8 +55,10 @@ __all__ = [
     "DISCLAIMER",
     "HeuristicResult",
     "Neighbour",
+    "disagreement",
     "free_directions",
     "heuristic_summary",
+    "heuristic_verdict",
     "neighbour_study",
 ]
 
@@ -82,6 +91,11 @@ class Neighbour:
         :math:`M \\sigma v` and :math:`M (-\\sigma v)` (exact).
     further_forbidden, back_permitted : bool or None
         Proved signs (None when a sign could not be proved).
+    values : tuple
+        :math:`\\varphi_i` at the neighbour (exact).
+    violated : tuple of str or None
+        The constraints proved negative there (the neighbour is then not a
+        feasible configuration); None when a sign could not be proved.
     """
 
     direction: tuple
@@ -93,6 +107,8 @@ class Neighbour:
     back: tuple
     further_forbidden: bool | None
     back_permitted: bool | None
+    values: tuple = ()
+    violated: tuple | None = ()
 
     @property
     def tends_to_return(self) -> bool | None:
@@ -114,6 +130,8 @@ class Neighbour:
             "further_forbidden": self.further_forbidden,
             "back_permitted": self.back_permitted,
             "tends_to_return": self.tends_to_return,
+            "values": [s(x) for x in self.values],
+            "violated": None if self.violated is None else list(self.violated),
         }
 
 
@@ -195,9 +213,12 @@ def neighbour_study(system: ConstraintSystem, step=None, directions=None) -> Heu
                         for row in Mn)
         back = tuple(tidy(-x) for x in further)
         sf, sb = _signs(further), _signs(back)
+        values = system.values(at)
+        sv = _signs(values)
+        violated = None if sv is None else tuple(name for name, x in zip(system.names, sv) if x < 0)
         out.append(Neighbour(tuple(v), sense, at, Mn, verdict, further, back,
                              None if sf is None else any(s < 0 for s in sf),
-                             None if sb is None else all(s >= 0 for s in sb)))
+                             None if sb is None else all(s >= 0 for s in sb), values, violated))
     flags = [n.tends_to_return for n in out]
     if any(f is None for f in flags):
         conclusion = "some sign at a neighbour could not be proved: no conclusion"
@@ -209,6 +230,51 @@ def neighbour_study(system: ConstraintSystem, step=None, directions=None) -> Heu
     return HeuristicResult(system, eps, fv, tuple(out), conclusion)
 
 
+def heuristic_verdict(h: HeuristicResult) -> str | None:
+    """What the §V study would conclude: ``"form-closed"``, ``"not-form-closed"`` or None (no study, no conclusion)."""
+    flags = [n.tends_to_return for n in h.neighbours]
+    if not flags or any(f is None for f in flags):
+        return None
+    return "form-closed" if all(flags) else "not-form-closed"
+
+
+def disagreement(h: HeuristicResult, exact) -> str | None:
+    """Why the heuristic contradicts the exact verdict ``exact`` (a result with ``verdict``), or None if it does not.
+
+    >>> from symclosure.order2.constraints import system_from_text
+    >>> from symclosure.order2.second_order import certify_second_order
+    >>> s = system_from_text(["x", "y"], ["y + x**2", "-y - 2*x**2"], [0, 0])  # flatter above, rounder below
+    >>> h, r = neighbour_study(s), certify_second_order(s)
+    >>> r.verdict.value, heuristic_verdict(h)
+    ('form-closed', 'not-form-closed')
+    >>> print(disagreement(h, r))
+    the §V heuristic says not-form-closed, the exact test form-closed (order 2); the exact verdict stands. The heuristic's straight-line neighbours are themselves infeasible at second order: w0 + 1/100 (1, 0) violates phi_2 = -1/5000 < 0, w0 - 1/100 (1, 0) violates phi_2 = -1/5000 < 0; M at a configuration the grasp cannot reach does not bear on w0.
+    """
+    hv = heuristic_verdict(h)
+    verdict = getattr(getattr(exact, "verdict", None), "value", None)
+    if hv is None or verdict is None or hv == verdict or verdict == "undetermined":
+        return None
+    s = sympy.sstr
+    head = (f"the §V heuristic says {hv}, the exact test {verdict} (order {getattr(exact, 'order', '?')}); "
+            "the exact verdict stands.")
+    bad = []
+    for n in h.neighbours:
+        if n.violated:
+            i = h.system.names.index(n.violated[0])
+            bad.append(f"w0 {'+' if n.sense > 0 else '-'} {s(h.step)} {_vec(n.direction)} violates "
+                       f"{n.violated[0]} = {s(n.values[i])} < 0"
+                       + (f" (and {len(n.violated) - 1} more)" if len(n.violated) > 1 else ""))
+    if bad:
+        return (f"{head} The heuristic's straight-line neighbours are themselves infeasible at second order: "
+                + ", ".join(bad) + "; M at a configuration the grasp cannot reach does not bear on w0.")
+    return (f"{head} Its neighbours are feasible, but one finite step ε = {s(h.step)} says nothing about smaller "
+            "steps, and the tangent test at a neighbour is not a proof (§V).")
+
+
+def _vec(v) -> str:
+    return "(" + ", ".join(sympy.sstr(x) for x in v) + ")"
+
+
 def _pattern(values) -> str:
     signs = _signs(values)
     if signs is None:
@@ -216,14 +282,27 @@ def _pattern(values) -> str:
     return "[" + ", ".join({1: "+", 0: "0", -1: "-"}[x] for x in signs) + "]"
 
 
-def heuristic_summary(h: HeuristicResult) -> str:
-    """A readable account of the neighbour study."""
+def heuristic_summary(h: HeuristicResult, exact=None) -> str:
+    """A readable account of the neighbour study, under the exact verdict ``exact`` when given.
+
+    The exact verdict is the headline; the heuristic comes second, labelled,
+    with :func:`disagreement`'s reason when it contradicts the exact test.
+    """
     s = sympy.sstr
-    out = [f"neighbour study (§V heuristic), step {s(h.step)}: {h.conclusion}"]
+    out = []
+    if exact is not None and getattr(exact, "verdict", None) is not None:
+        out.append(f"exact verdict: {exact.verdict.value} (order {exact.order}); the neighbour study below is "
+                   "the paper's §V heuristic, not a proof")
+    out.append(f"neighbour study (§V heuristic), step {s(h.step)}: {h.conclusion}")
+    why = disagreement(h, exact) if exact is not None else None
+    if why:
+        out.append(f"  disagrees with the exact verdict: {why}")
     for n in h.neighbours:
         sgn = "+" if n.sense > 0 else "-"
         pattern = _pattern(n.further)
-        out.append(f"  w0 {sgn} {s(h.step)} {list(map(s, n.direction))}: M there is {n.verdict} (order 1); "
+        feasible = ("" if n.violated is None or not n.violated
+                    else f"; infeasible there ({', '.join(n.violated)} < 0)")
+        out.append(f"  w0 {sgn} {s(h.step)} {_vec(n.direction)}: M there is {n.verdict} (order 1){feasible}; "
                    f"further ({sgn}v): signs of M w = {pattern} "
                    f"{'forbidden' if n.further_forbidden else 'permitted'}; back: "
                    f"{'permitted' if n.back_permitted else 'forbidden'} -> "

@@ -317,6 +317,14 @@ class SecondOrderResult:
             "notes": list(self.notes),
         }
 
+    def _repr_html_(self) -> str:
+        """Jupyter: the exact verdict and its order as the headline, then M, lambda, Z, R and any escape path."""
+        return _result_html(self)
+
+    def _repr_latex_(self) -> str:
+        """Jupyter and LaTeX front ends: the verdict, M and the reduced form R as display math."""
+        return _result_latex(self)
+
 
 # -- escapes ---------------------------------------------------------------------------
 def _taylor(phi, system: ConstraintSystem, v, a, order: int) -> tuple[list, sympy.Expr]:
@@ -579,8 +587,58 @@ def _second_order(system, M, first, order):
 
 
 # -- reports and CLI -------------------------------------------------------------------
+def _result_html(r: SecondOrderResult) -> str:
+    import html
+
+    from symclosure.core.display import VERDICT_MEANING, clip_text, matrix_html
+
+    e = lambda x: html.escape(str(x), quote=True)  # noqa: E731
+    v = r.verdict.value
+    colour = {"form-closed": "#1a7f37", "not-form-closed": "#b42318"}.get(v, "#9a6700")
+    s = r.system
+    out = ['<div class="symclosure-result">',
+           f'<p style="font-size:1.15em;margin:2px 0"><strong style="color:{colour}">{e(v)}</strong> '
+           f"(order {r.order}, exact)</p>",
+           f'<p style="margin:2px 0">{e(clip_text(r.reason, 2000))}</p>',
+           f'<p style="margin:2px 0;color:#555">{e(s.name) + ": " if s.name else ""}w = ({e(", ".join(s.columns))}) '
+           f"at w0 = {e(clip_text(_vec(s.at), 400))}; first order (eq. 36-38): {e(r.first.verdict.value)} — "
+           f"{e(VERDICT_MEANING.get(r.first.verdict.value, ''))}</p>"]
+    c = r.certificate
+    out.append(matrix_html(r.first.matrix, s.columns, s.names, right=None if c is None else c.weights,
+                           right_name="λ (weights)", mark_rows=r.first.equality_rows))
+    if c is not None:
+        items = [f"λ = {e(clip_text(_vec(c.weights), 400))} ≥ 0, λ<sup>T</sup> M = 0"
+                 + ("" if c.weights_unique else " (weights not unique)")]
+        items += [f"free-motion basis z = {e(clip_text(_vec(z), 400))}" for z in c.basis]
+        items.append("reduced form R = Z<sup>T</sup> (Σ λ<sub>i</sub> ∇²φ<sub>i</sub>) Z:"
+                     + matrix_html(c.reduced_form, [f"z_{j + 1}" for j in range(len(c.reduced_form))],
+                                   [f"z_{j + 1}" for j in range(len(c.reduced_form))]))
+        items.append(f"leading minors {e(clip_text(_vec(c.minors), 400))}, signs "
+                     f"({', '.join(_SIGN[x] for x in c.minor_signs)}); inertia (+, 0, −) = {c.inertia}")
+        if c.escape is not None:
+            esc = c.escape
+            path = f"w(t) = w0 + t {_vec(esc.direction)}" + ("" if esc.straight else f" + t²/2 {_vec(esc.acceleration)}")
+            lead = ", ".join(f"{name}: " + ("≡ 0" if k is None else f"{_s(coef)} t^{k}")
+                             for name, (k, coef) in zip(s.names, esc.leading))
+            items.append(f"escape path {e(clip_text(path, 400))}, t ≥ 0; leading terms {e(clip_text(lead, 1000))}")
+        out.append('<ul style="margin:2px 0">' + "".join(f"<li>{x}</li>" for x in items) + "</ul>")
+    return "".join(out) + "</div>"
+
+
+def _result_latex(r: SecondOrderResult) -> str:
+    from symclosure.core.display import matrix_latex, tex_text
+
+    parts = [tex_text(f"{r.verdict.value} (order {r.order}):") + r"\quad M = " + matrix_latex(r.first.matrix)]
+    if r.certificate is not None:
+        parts.append(r"R = Z^{T} Q Z = " + matrix_latex(r.certificate.reduced_form))
+    return "$$" + r",\quad ".join(parts) + "$$"
+
+
 def _vec(v) -> str:
     return "[" + ", ".join(_s(x) for x in v) + "]"
+
+
+_SIGN = {1: "+", 0: "0", -1: "-"}
 
 
 def second_order_summary(result: SecondOrderResult, title: str = "") -> str:
@@ -600,8 +658,13 @@ def second_order_summary(result: SecondOrderResult, title: str = "") -> str:
     out.append(f"  lambda = {_vec(c.weights)}   >= 0, lambda^T M = 0")
     for z in c.basis:
         out.append(f"  free-motion basis z = {_vec(z)}")
-    out.append(f"  reduced form R = Z^T Q Z = {[[_s(x) for x in row] for row in c.reduced_form]}")
-    out.append(f"  leading minors {[_s(x) for x in c.minors]}, signs {list(c.minor_signs)}; "
+    R = c.reduced_form
+    if len(R) == 1:
+        out.append(f"  reduced form R = Z^T Q Z = [{_s(R[0][0])}] (1 x 1)")
+    else:
+        out.append(f"  reduced form R = Z^T Q Z ({len(R)} x {len(R)}), by rows:")
+        out += [f"    {_vec(row)}" for row in R]
+    out.append(f"  leading minors {_vec(c.minors)}, signs ({', '.join(_SIGN[x] for x in c.minor_signs)}); "
                f"inertia (+, 0, -) = {c.inertia}")
     if c.escape is not None:
         e = c.escape
@@ -649,7 +712,13 @@ def second_order_command(args) -> int:
     if args.json:
         out = result.to_json()
         if heuristic is not None:
+            from symclosure.order2.neighbours import disagreement, heuristic_verdict
+
             out["heuristic"] = heuristic.to_json()
+            why = disagreement(heuristic, result)
+            out["heuristic"]["agrees_with_exact"] = (None if heuristic_verdict(heuristic) is None
+                                                     or result.verdict is Verdict.UNDETERMINED else why is None)
+            out["heuristic"]["disagreement"] = why
         print(json.dumps(out, indent=2))
         return 0
     if isinstance(result, Undecided):
@@ -662,5 +731,5 @@ def second_order_command(args) -> int:
     if heuristic is not None:
         from symclosure.order2.neighbours import heuristic_summary
 
-        print(heuristic_summary(heuristic))
+        print(heuristic_summary(heuristic, result))
     return 0

@@ -90,3 +90,71 @@ def test_one_exact_number_helper():
     from symclosure.order2 import constraints, neighbours, second_order
 
     assert neighbours.as_expr is second_order.as_expr is constraints.as_expr
+
+
+# -- issue 14, item 6: the exact verdict is the headline; a disagreement says why -------------
+ROUNDER_BELOW = (["x", "y"], ["y + x**2", "-y - 2*x**2"], [0, 0])  # -x^2 <= y <= -2 x^2: only w0
+
+
+def test_the_heuristic_can_contradict_the_exact_verdict_and_says_why():
+    from symclosure.order2.constraints import system_from_text
+    from symclosure.order2.neighbours import disagreement, heuristic_verdict
+    from symclosure.order2.second_order import certify_second_order
+
+    s = system_from_text(*ROUNDER_BELOW)
+    h, exact = neighbour_study(s), certify_second_order(s)
+    assert exact.verdict.value == "form-closed" and exact.order == 2
+    assert heuristic_verdict(h) == "not-form-closed"
+    for n in h.neighbours:  # the straight-line neighbours penetrate: phi_2 = -2 eps^2 < 0
+        assert n.violated == ("phi_2",) and n.values == (sympy.Rational(1, 10000), sympy.Rational(-2, 10000))
+        assert not n.back_permitted  # phi_1's normal has turned: the way back looks forbidden
+    why = disagreement(h, exact)
+    assert why.startswith("the §V heuristic says not-form-closed, the exact test form-closed (order 2); "
+                          "the exact verdict stands.")
+    assert "neighbours are themselves infeasible at second order" in why and "phi_2 = -1/5000 < 0" in why
+    text = heuristic_summary(h, exact)
+    assert text.splitlines()[0] == ("exact verdict: form-closed (order 2); the neighbour study below is the "
+                                    "paper's §V heuristic, not a proof")
+    assert "disagrees with the exact verdict: " + why in text
+    assert "infeasible there (phi_2 < 0)" in text
+
+
+def test_no_disagreement_is_invented():
+    from symclosure.order2.neighbours import disagreement, heuristic_verdict
+    from symclosure.order2.second_order import certify_second_order
+
+    for name in ("fig2b", "fig3d", "fig3b", "disc"):
+        s = load_system(SECOND / f"{name}.toml")
+        h, exact = neighbour_study(s), certify_second_order(s)
+        assert heuristic_verdict(h) == exact.verdict.value, name  # the paper's own examples agree
+        assert disagreement(h, exact) is None
+        assert "disagrees" not in heuristic_summary(h, exact)
+
+
+def test_the_summary_prints_vectors_not_python_reprs():
+    text = heuristic_summary(study("fig3d"))
+    assert "w0 + 1/100 (1, 1, 1):" in text and "['" not in text and "[1, 1, 1]" not in text
+
+
+def test_second_order_command_headlines_the_exact_verdict_and_reports_the_disagreement(tmp_path, capsys):
+    import argparse
+    import json
+
+    from symclosure.order2.second_order import second_order_command
+
+    f = tmp_path / "rounder.toml"
+    f.write_text('[system]\nvariables = ["x", "y"]\n[at]\nx = 0\ny = 0\n'
+                 '[[constraint]]\nname = "above"\nphi = "y + x**2"\n'
+                 '[[constraint]]\nname = "below"\nphi = "-y - 2*x**2"\n', encoding="utf-8")
+    args = argparse.Namespace(file=str(f), at=[], json=False, order=4, heuristic=True, step=None)
+    assert second_order_command(args) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    assert lines[1] == "verdict: form-closed (order 2)"  # the exact verdict comes first
+    assert out.index("verdict: form-closed (order 2)") < out.index("neighbour study")
+    assert "disagrees with the exact verdict" in out and "below = -1/5000 < 0" in out
+    args.json = True
+    assert second_order_command(args) == 0
+    h = json.loads(capsys.readouterr().out)["heuristic"]
+    assert h["agrees_with_exact"] is False and "infeasible at second order" in h["disagreement"]
+    assert h["neighbours"][0]["violated"] == ["below"] and h["neighbours"][0]["values"] == ["1/10000", "-1/5000"]

@@ -623,3 +623,36 @@ def test_non_utf8_and_directory_system_files_are_input_errors(tmp_path):
     assert str(bad) in str(exc.value)
     with pytest.raises(InputError, match="is a directory"):
         load_system(tmp_path)
+
+
+# -- issue 14, items 3 and 8: readable summaries and Jupyter display of order-2 results ---------
+def test_the_summary_prints_the_reduced_form_by_rows_not_as_a_python_list():
+    from symclosure.order2.second_order import second_order_summary
+
+    one = second_order_summary(certify_second_order(load_system(SECOND / "fig2b.toml")))
+    assert "reduced form R = Z^T Q Z = [-3] (1 x 1)" in one and "leading minors [-3], signs (-)" in one
+    s = system_from_text(["x", "y", "z"], ["z - x**2 - y**2", "-z - x**2 - 2*y**2"], [0, 0, 0])
+    two = second_order_summary(certify_second_order(s))
+    assert "reduced form R = Z^T Q Z (2 x 2), by rows:\n    [-4, 0]\n    [0, -6]" in two
+    assert "signs (-, +)" in two
+    for text in (one, two):
+        assert "['" not in text and "[[" not in text
+
+
+def test_order2_html_headlines_the_exact_verdict_and_shows_the_proof():
+    r = certify_second_order(system_from_text(["x", "y"], ["y + x**2", "-y - 2*x**2"], [0, 0]))
+    html = r._repr_html_()
+    assert html.index("form-closed</strong> (order 2, exact)") < html.index("<table")
+    assert "first order (eq. 36-38): undetermined" in html and "λ = [1, 1]" in html
+    assert "free-motion basis z = [1, 0]" in html and ">-2</td>" in html  # R = [-2]
+    tex = r._repr_latex_()
+    assert r"\text{form-closed (order 2):}" in tex and r"R = Z^{T} Q Z = \begin{bmatrix}-2\end{bmatrix}" in tex
+
+
+def test_order2_html_shows_an_escape_path_and_escapes_names():
+    s = system_from_text(["x", "y"], ["y", "x**2 - y"], [0, 0], names=["<floor>", "roof & wall"])
+    r = certify_second_order(s)
+    assert r.verdict is Verdict.NOT_FORM_CLOSED
+    html = r._repr_html_()
+    assert "escape path w(t) = w0 + t" in html and "<floor>" not in html and "&lt;floor&gt;" in html
+    assert "roof &amp; wall" in html
