@@ -7,6 +7,12 @@ a unit (``"30 deg"``), are radians (``"pi/6"``) or are given by a rational
 half-angle tangent (``"tan_half:1/3"``). Errors name the file, the key and what
 was expected.
 
+A ``[parameters]`` table names design constants (lengths, radii, object size:
+``name = exact value``) that any expression of the file may use, including
+shapes, pads and ``[configuration]``; ``loads(text, path, parameters={...})``
+(``--param NAME=VALUE`` on the command line) overrides them, and an unknown
+name is refused.
+
 >>> model = loads('''
 ... [object]
 ... motions = ["u_x"]
@@ -26,13 +32,24 @@ Matrix([[1, -1]])
 Traceback (most recent call last):
   ...
 symclosure.errors.InputError: bad.toml: top level: missing key 'contacts'
+>>> text = '[parameters]\nk = "1/2"\n[object]\nmotions = ["u_x"]\n[[fingers]]\nname = "j"\n' \
+...        'joints = [{name = "x_1", kind = "prismatic"}]\nlengths = [1]\n' \
+...        '[[contacts]]\nfinger = "j"\nphalanx = 1\nlocation = "k"\nnormal = [1, 0, 0]\n'
+>>> loads(text, "p.toml").parameters, loads(text, "p.toml", parameters={"k": "3/4"}).parameters
+({'k': 1/2}, {'k': 3/4})
+>>> loads(text, "p.toml", parameters={"r": "1"})
+Traceback (most recent call last):
+  ...
+symclosure.errors.InputError: p.toml: --param r: unknown parameter; the model's parameters are k
 """
 
 from __future__ import annotations
 
 import decimal
+import re
 import tomllib
 from dataclasses import dataclass, field
+from fractions import Fraction
 from functools import cached_property
 from pathlib import Path
 
@@ -54,7 +71,7 @@ __all__ = [
     "parse_assignments",
 ]
 
-_TOP = {"model", "object", "definitions", "fingers", "contacts", "transmission", "configuration"}
+_TOP = {"model", "parameters", "object", "definitions", "fingers", "contacts", "transmission", "configuration"}
 
 
 @dataclass(frozen=True)
@@ -66,6 +83,8 @@ class Model:
     name: str = ""
     source: str = ""
     path: str = ""
+    #: the ``[parameters]`` in force (name -> exact value), overrides applied
+    parameters: dict = field(default_factory=dict)
 
     @cached_property
     def matrix(self) -> GraspMatrix:
@@ -96,6 +115,7 @@ class _Reader:
         self.path = path
         self.symbols: dict[str, sympy.Symbol] = {}
         self.definitions: dict[sympy.Symbol, sympy.Expr] = {}
+        self.parameters: dict[sympy.Symbol, sympy.Expr] = {}
 
     def err(self, key: str, msg: str) -> InputError:
         return InputError(f"{self.path}: {key}: {msg}")
@@ -129,15 +149,26 @@ class _Reader:
         if isinstance(value, bool) or not isinstance(value, (int, str, decimal.Decimal)):
             raise self.err(key, f"expected an exact number or expression (e.g. 2, \"3/2\", \"sqrt(3)/2\"), "
                                 f"got {_kind(value)}")
-        try:
-            e = exact_expr(value, f"{self.path}: {key}", {**self.symbols, **{str(s): s for s in self.definitions}})
-        except InputError:
-            raise
-        return e.xreplace(self.definitions) if self.definitions else e
+        names = {**self.symbols, **{str(s): s for s in self.definitions}, **{str(s): s for s in self.parameters}}
+        e = exact_expr(value, f"{self.path}: {key}", names)
+        if self.definitions:
+            e = e.xreplace(self.definitions)
+        return e.xreplace(self.parameters) if self.parameters else e
+
+    def resolve(self, value, key: str):
+        """A string that names a parameter, as the text of its exact value (for readers that parse text)."""
+        if self.parameters and isinstance(value, str) and self.mentions(value):
+            return sympy.sstr(self.expr(value, key))
+        return value
+
+    def mentions(self, text: str) -> bool:
+        return any(re.search(rf"\b{re.escape(str(p))}\b", text) for p in self.parameters)
 
     def angle(self, value, key: str):
         if isinstance(value, bool) or not isinstance(value, (int, str, decimal.Decimal)):
             raise self.err(key, f"expected an angle such as \"30 deg\", \"pi/6\" or \"tan_half:1/3\", got {_kind(value)}")
+        if self.parameters and isinstance(value, str) and self.mentions(value):
+            return angle(value, f"{self.path}: {key}", {str(p): p for p in self.parameters}).xreplace(self.parameters)
         return angle(value, f"{self.path}: {key}")
 
     def vector(self, value, key: str) -> tuple:
@@ -156,26 +187,55 @@ def _name(r: _Reader, value, key: str) -> str:
     return s
 
 
-def load(path) -> Model:
-    """Read a model file.
+def load(path, parameters: dict | None = None) -> Model:
+    """Read a model file; ``parameters`` (name -> exact value or text) override its ``[parameters]``.
 
     Raises
     ------
     InputError
         When the file cannot be read or is not a valid model (the message names
-        the file, the key and what was expected).
+        the file, the key and what was expected), or names an unknown parameter.
     """
-    return loads(read_text(path, "a TOML model file"), str(path))
+    return loads(read_text(path, "a TOML model file"), str(path), parameters)
 
 
-def loads(text: str, path: str = "<string>") -> Model:
-    """Read a model from TOML text (``path`` names it in error messages)."""
+def _parameters(r: "_Reader", data: dict, overrides: dict | None) -> None:
+    """``[parameters]``: design constants, each an exact number (no coordinate, no other parameter)."""
+    from symclosure.exact.parse import ALLOWED_NAMES
+
+    table = data.get("parameters", {})
+    if not isinstance(table, dict):
+        raise r.err("parameters", f"expected a table of name = exact value, got {_kind(table)}")
+    given = dict(table)
+    for name, value in (overrides or {}).items():
+        if name not in table:
+            known = ", ".join(table) if table else "(none: the file has no [parameters] table)"
+            raise InputError(f"{r.path}: --param {name}: unknown parameter; the model's parameters are {known}")
+        given[name] = value
+    for name, value in given.items():
+        where = f"--param {name}" if overrides and name in overrides else f"parameters.{name}"
+        if name in SPATIAL_MOTIONS:
+            raise r.err(where, f"{name!r} is an object pose coordinate; a parameter needs another name")
+        if not name.isidentifier() or name in ALLOWED_NAMES:
+            raise r.err(where, f"{name!r} is not a usable name; expected letters, digits and _ that are not a "
+                               "function or constant name (such as sqrt or pi)")
+        if isinstance(value, bool) or not isinstance(value, (int, str, decimal.Decimal, Fraction, sympy.Expr)):
+            raise r.err(where, f"expected an exact value such as 2, \"3/2\" or \"sqrt(2)\", got {_kind(value)}")
+        v = exact_expr(str(value) if isinstance(value, decimal.Decimal) else value, f"{r.path}: {where}")
+        if v.free_symbols or not v.is_real:
+            raise r.err(where, f"{v}: expected a real number (a parameter is a constant)")
+        r.parameters[sympy.Symbol(name, real=True)] = v
+
+
+def loads(text: str, path: str = "<string>", parameters: dict | None = None) -> Model:
+    """Read a model from TOML text (``path`` names it in error messages; ``parameters`` as in :func:`load`)."""
     try:
         data = tomllib.loads(text, parse_float=decimal.Decimal)
     except tomllib.TOMLDecodeError as exc:
         raise InputError(f"{path}: not valid TOML ({exc})") from None
     r = _Reader(path)
     r.table(data, "top level", _TOP, {"object", "fingers", "contacts"})
+    _parameters(r, data, parameters)
     meta = r.table(data.get("model", {}), "model", {"name", "source", "notes"})
     name = r.string(meta.get("name", Path(path).stem), "model.name")
     source = r.string(meta.get("source", ""), "model.source")
@@ -214,8 +274,8 @@ def loads(text: str, path: str = "<string>") -> Model:
                 js = {"name": js}
             r.table(js, jk, {"name", "kind", "axis"}, {"name"})
             jname = _name(r, js["name"], f"{jk}.name")
-            if jname in r.symbols:
-                raise r.err(f"{jk}.name", f"{jname!r} is already a joint or an object pose coordinate")
+            if jname in r.symbols or any(str(p) == jname for p in r.parameters):
+                raise r.err(f"{jk}.name", f"{jname!r} is already a joint, an object pose coordinate or a parameter")
             r.symbols[jname] = sympy.Symbol(jname, real=True)
             specs.append((jname, r.string(js.get("kind", "revolute"), f"{jk}.kind", ("revolute", "prismatic")),
                           r.string(js.get("axis", ""), f"{jk}.axis")))
@@ -227,6 +287,8 @@ def loads(text: str, path: str = "<string>") -> Model:
                 {"from", "finger", "stages", "cranks"})
         for j, c in enumerate(r.array(fb["cranks"], f"transmission.four_bar[{i}].cranks")):
             cname = _name(r, c, f"transmission.four_bar[{i}].cranks[{j}]")
+            if any(str(p) == cname for p in r.parameters):
+                raise r.err(f"transmission.four_bar[{i}].cranks[{j}]", f"{cname!r} is already a parameter")
             r.symbols[cname] = sympy.Symbol(cname, real=True)
 
     # definitions, in order
@@ -234,8 +296,8 @@ def loads(text: str, path: str = "<string>") -> Model:
     if not isinstance(defs, dict):
         raise r.err("definitions", f"expected a table of name = \"expression\", got {_kind(defs)}")
     for dname, dval in defs.items():
-        if not dname.isidentifier() or dname in r.symbols:
-            raise r.err(f"definitions.{dname}", "expected a new name (not a joint or pose coordinate)")
+        if not dname.isidentifier() or dname in r.symbols or any(str(p) == dname for p in r.parameters):
+            raise r.err(f"definitions.{dname}", "expected a new name (not a joint, pose coordinate or parameter)")
         r.definitions[sympy.Symbol(dname, real=True)] = r.expr(dval, f"definitions.{dname}")
 
     # fingers
@@ -363,7 +425,8 @@ def loads(text: str, path: str = "<string>") -> Model:
         if isinstance(v, bool) or not isinstance(v, (int, str, decimal.Decimal)):
             raise r.err(f"configuration.{k}", f"expected an exact value such as 0, \"1/2\" or \"30 deg\", got {_kind(v)}")
     conf = {k: (str(v) if isinstance(v, decimal.Decimal) else v) for k, v in conf.items()}
-    return Model(grasp, conf, name, source, path)
+    conf = {k: r.resolve(v, f"configuration.{k}") for k, v in conf.items()}
+    return Model(grasp, conf, name, source, path, {str(p): v for p, v in r.parameters.items()})
 
 
 def _shape(r: _Reader, value, name: str):
@@ -381,6 +444,7 @@ def _shape(r: _Reader, value, name: str):
     if "vertices" in kw:
         kw["vertices"] = [[str(x) if isinstance(x, decimal.Decimal) else x for x in v] if isinstance(v, list) else v
                           for v in r.array(kw["vertices"], "object.shape.vertices")]
+    kw = {k: _resolved(r, v, f"object.shape.{k}") for k, v in kw.items()}
     try:
         return cls(name=name, **kw)
     except InputError as exc:
@@ -393,6 +457,13 @@ def _dec(v):
     if isinstance(v, list):
         return [_dec(x) for x in v]
     return v
+
+
+def _resolved(r: _Reader, v, key: str):
+    """``v`` (a value or nested lists of values) with every string that names a parameter evaluated."""
+    if isinstance(v, list):
+        return [_resolved(r, x, f"{key}[{i}]") for i, x in enumerate(v)]
+    return r.resolve(v, key)
 
 
 def _pads(r: _Reader, value, key: str, finger) -> dict:
@@ -413,12 +484,15 @@ def _pads(r: _Reader, value, key: str, finger) -> dict:
         need = {"flat": {"from", "to"}, "rounded": {"center", "radius"}, "point": {"point"}}[kind]
         r.table(p, f"{pk} ({kind} pad)", {"name", "phalanx", "kind"} | need, need | {"name", "phalanx", "kind"})
         try:
+            def val(k):
+                return _resolved(r, _dec(p[k]), f"{pk}.{k}")
+
             if kind == "flat":
-                pad = shapes.FlatPad(_dec(p["from"]), _dec(p["to"]), pname)
+                pad = shapes.FlatPad(val("from"), val("to"), pname)
             elif kind == "rounded":
-                pad = shapes.RoundedPad(_dec(p["center"]), _dec(p["radius"]), pname)
+                pad = shapes.RoundedPad(val("center"), val("radius"), pname)
             else:
-                pad = shapes.PointTip(_dec(p["point"]), pname)
+                pad = shapes.PointTip(val("point"), pname)
             length = finger.lengths[ph - 1]
             if not length.free_symbols:
                 pad.check_inside(length, f"pad {pname} of finger {finger.name}, phalanx {ph}")
