@@ -690,6 +690,10 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
     if not firsts:
         raise InputError(f"{path}: no moving joint on the palm {frames.palm!r}; expected fingers (revolute or "
                          "prismatic joints)")
+    for lk in frames.rigid(frames.palm):
+        if collisions.get(lk):
+            notes.append(f"{path}: link {lk!r}: {len(collisions[lk])} collision(s) on the palm, not used (a palm "
+                         "contact is given in the side file by its point and normal)")
     fingers = []
     for i, j in enumerate(firsts):
         fingers.append(_finger(path, frames, j, names.get(j.name, f"f{i + 1}"), tips.get(j.name), notes, collisions))
