@@ -1,0 +1,228 @@
+"""Exact verdict boundaries (symclosure.sweep.boundaries; issue 13 item 4), against hand calculations."""
+
+from fractions import Fraction as F
+
+import pytest
+import sympy
+
+from symclosure import certify
+from symclosure.errors import InputError, UnsupportedEntryError
+from symclosure.sweep.boundaries import boundary_curves, matrix_boundaries, model_boundaries, parse_range
+
+x, y, s = sympy.symbols("x y s", real=True)
+
+# A square [-1, 1]^2 (planar motions u_x, u_y, psi_z) held by four locked jaws: left at (-1, 0) pushing +x,
+# right at (1, -s) pushing -x (its first joint s slides it along the face), bottom at (0, -1) pushing +y,
+# top at (1/2, 1) pushing -y.
+SQUARE = """[model]
+name = "A square held by four locked jaws; the right jaw offset by s along its face"
+
+[object]
+motions = "planar"
+
+[[fingers]]
+name = "left"
+joints = [{ name = "x_1", kind = "prismatic" }]
+lengths = [0]
+base = { position = [-1, 0, 0] }
+
+[[fingers]]
+name = "right"
+joints = [{ name = "s", kind = "prismatic", axis = "y" }, { name = "x_2", kind = "prismatic" }]
+lengths = [0, 0]
+base = { position = [1, 0, 0], rotation = { z = "180 deg" } }
+
+[[fingers]]
+name = "bottom"
+joints = [{ name = "x_3", kind = "prismatic" }]
+lengths = [0]
+base = { position = [0, -1, 0], rotation = { z = "90 deg" } }
+
+[[fingers]]
+name = "top"
+joints = [{ name = "x_4", kind = "prismatic" }]
+lengths = [0]
+base = { position = ["1/2", 1, 0], rotation = { z = "-90 deg" } }
+
+[[contacts]]
+name = "L"
+finger = "left"
+phalanx = 1
+location = 0
+normal = [1, 0, 0]
+
+[[contacts]]
+name = "R"
+finger = "right"
+phalanx = 2
+location = 0
+normal = [1, 0, 0]
+
+[[contacts]]
+name = "B"
+finger = "bottom"
+phalanx = 1
+location = 0
+normal = [1, 0, 0]
+
+[[contacts]]
+name = "T"
+finger = "top"
+phalanx = 1
+location = 0
+normal = [1, 0, 0]
+
+[[transmission.actuators]]
+name = "m_1"
+control = "locked"
+[[transmission.actuators]]
+name = "m_s"
+control = "locked"
+[[transmission.actuators]]
+name = "m_2"
+control = "locked"
+[[transmission.actuators]]
+name = "m_3"
+control = "locked"
+[[transmission.actuators]]
+name = "m_4"
+control = "locked"
+
+[[transmission.links]]
+from = "m_1"
+to = "x_1"
+kind = "lead_screw"
+ratio = 1
+[[transmission.links]]
+from = "m_s"
+to = "s"
+kind = "lead_screw"
+ratio = 1
+[[transmission.links]]
+from = "m_2"
+to = "x_2"
+kind = "lead_screw"
+ratio = 1
+[[transmission.links]]
+from = "m_3"
+to = "x_3"
+kind = "lead_screw"
+ratio = 1
+[[transmission.links]]
+from = "m_4"
+to = "x_4"
+kind = "lead_screw"
+ratio = 1
+
+[configuration]
+s = 0
+x_1 = 0
+x_2 = 0
+x_3 = 0
+x_4 = 0
+"""
+
+
+def _four_contacts(torque):
+    """Wrenches (f_x, f_y, p x n) of four fixed contacts on a square, the second with the given torque.
+
+    By hand: lambda^T W = 0 needs lambda_1 = lambda_2, lambda_3 = lambda_4 and
+    torque * lambda_2 - lambda_4 = 0, so positive weights exist iff torque > 0 (then rank 3:
+    form-closed); torque < 0: no nonzero weights, a strict motion (not form-closed); torque = 0:
+    rows 1, 2 are equalities, the others are not (undetermined).
+    """
+    return sympy.Matrix([[1, 0, 0], [-1, 0, torque], [0, 1, 0], [0, -1, -1]])
+
+
+def test_algebraic_boundaries_by_hand():
+    b = matrix_boundaries(_four_contacts(s**2 - 2), s, -2, 2)
+    r2 = sympy.sqrt(2)
+    assert [(p.verdict, p.low, p.high, p.low_closed, p.high_closed) for p in b.pieces] == [
+        ("form-closed", -2, -r2, True, False),
+        ("undetermined", -r2, -r2, True, True),
+        ("not-form-closed", -r2, r2, False, False),
+        ("undetermined", r2, r2, True, True),
+        ("form-closed", r2, 2, False, True),
+    ]
+    assert b.lines()[2] == "not-form-closed for s in (-sqrt(2), sqrt(2))"
+    assert b.changes == (-r2, r2)
+    assert [str(p.as_expr()) for p in b.polynomials] == ["s**2 - 2"]
+
+
+def test_every_piece_holds_at_other_points():
+    # An independent check: certify at points the study never used.
+    b = matrix_boundaries(_four_contacts(s**2 - 2), s, -2, 2)
+    for q in ("-2", "-3/2", "-141/100", "-1", "0", "7/5", "142/100", "19/10", "2"):
+        q = sympy.Rational(q)
+        piece = next(p for p in b.pieces if (p.low < q or (p.low_closed and p.low == q))
+                     and (q < p.high or (p.high_closed and p.high == q)))
+        assert certify(_four_contacts(q**2 - 2)).verdict.value == piece.verdict
+
+
+def test_a_denominator_makes_a_point_undefined():
+    b = matrix_boundaries(_four_contacts(1 / s), s, -1, 1)
+    assert b.lines() == ["not-form-closed for s in [-1, 0)", "undefined for s = 0: a denominator of M vanishes",
+                         "form-closed for s in (0, 1]"]
+
+
+def test_a_boundary_at_an_end_of_the_range():
+    b = matrix_boundaries(_four_contacts(s), s, F(-1, 3), 0)
+    assert b.lines() == ["not-form-closed for s in [-1/3, 0)", "undetermined for s = 0"]
+
+
+def test_a_root_that_cannot_be_certified_is_said_so():
+    # x^3 - x - 1 has one real root (about 1.3247), a CRootOf: the algebraic path cannot enclose it.
+    b = matrix_boundaries(_four_contacts(s**3 - s - 1), s, 0, 2)
+    assert [p.verdict for p in b.pieces] == ["not-form-closed", "cannot decide", "form-closed"]
+    assert "CRootOf(x**3 - x - 1, 0)" in b.lines()[1] and "could not be certified" in b.pieces[1].why
+
+
+def test_constant_matrix_is_one_piece():
+    b = matrix_boundaries(sympy.Matrix([[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]]), s, 0, 1)  # eq. 41
+    assert b.lines() == ["form-closed for s in [0, 1]"] and b.polynomials == ()
+
+
+def test_model_boundary_by_hand(tmp_path):
+    path = tmp_path / "square.toml"
+    path.write_text(SQUARE)
+    # Wrenches: left (1, 0, 0), right (-1, 0, -s), bottom (0, 1, 0), top (0, -1, -1/2). Weights need
+    # lambda_L = lambda_R, lambda_B = lambda_T and -s lambda_R - lambda_T / 2 = 0: positive iff s < 0.
+    # The locked actuators are equalities whatever s, so otherwise the grasp is undetermined.
+    b = model_boundaries(str(path), "s", -1, 1)
+    assert b.lines() == ["form-closed for s in [-1, 0)", "undetermined for s in [0, 1]"]
+    assert [str(p.as_expr()) for p in b.polynomials] == ["s"]
+    assert model_boundaries(str(path), "s", -1, 1, at=["x_2=0"]).lines() == b.lines()
+
+
+def test_model_refusals(tmp_path):
+    path = tmp_path / "square.toml"
+    path.write_text(SQUARE)
+    with pytest.raises(InputError, match="--vary q: not a coordinate of the model; expected one of"):
+        model_boundaries(str(path), "q", 0, 1)
+    with pytest.raises(UnsupportedEntryError, match="psi_z is an angle"):
+        model_boundaries(str(path), "psi_z", 0, 1)
+
+
+def test_refusals_in_one_line():
+    with pytest.raises(UnsupportedEntryError, match=r"M\[1, 2\] = sqrt\(s\) is not a rational function of s"):
+        matrix_boundaries(_four_contacts(sympy.sqrt(s)), s, 0, 1)
+    with pytest.raises(InputError, match="empty or reversed"):
+        matrix_boundaries(_four_contacts(s), s, 1, 1)
+    with pytest.raises(InputError, match="M depends on y besides s"):
+        matrix_boundaries(_four_contacts(s + y), s, 0, 1)
+    for text, says in (("s=1..0", "empty or reversed"), ("s=0:1", "expected NAME=A..B"),
+                       ("s=0..1e-3.5", "upper bound"), ("=0..1", "expected NAME=A..B")):
+        with pytest.raises(InputError, match=says):
+            parse_range(text)
+    assert parse_range("s = -1/2 .. 0.25") == ("s", F(-1, 2), F(1, 4))
+
+
+def test_boundary_curves_in_two_dimensions():
+    # Torque y - x^2 on the second contact, -1/(x - 1) on the fourth: the curves y = x^2 and x = 1.
+    M = sympy.Matrix([[1, 0, 0], [-1, 0, y - x**2], [0, 1, 0], [0, -1, -1 / (x - 1)]])
+    assert [str(p.as_expr()) for p in boundary_curves(M, x, y)] == ["x - 1", "x**2 - y"]
+    # Off the curves the verdict is constant on each region: sample both sides of y = x^2 (x < 1).
+    def verdict(a, b):
+        return certify(M.xreplace({x: a, y: b})).verdict.value
+    assert verdict(0, 1) == verdict(F(1, 2), 1) == "not-form-closed"  # y > x^2 and x < 1: torque ratio < 0
+    assert verdict(0, -1) == "form-closed"
