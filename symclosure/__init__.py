@@ -35,6 +35,7 @@ _HOMES = {
     "Verdict": "symclosure.core.certificate",
     "Terminated": "symclosure.errors",
     "certify": "symclosure.core.dispatch",
+    "sweep": "symclosure.sweep",
     "CheckResult": "symclosure.verify.result",
     "check_report": "symclosure.verify.rational",
     "CertificateError": "symclosure.errors",

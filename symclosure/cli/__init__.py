@@ -6,6 +6,11 @@
 ``symclosure audit CATALOGUE`` audits a hand catalogue against eq. 54;
 ``show``, ``forces`` and ``plot`` read hand models and constraint systems.
 
+``-v`` (``--verbose``, before or after the command) logs the steps of long
+commands to standard error with timestamps, through the :mod:`logging`
+loggers under ``symclosure`` (``-vv``: debug detail too); without it nothing
+more is printed.
+
 Exit status: 0 whatever the verdict, 1 when a saved certificate fails its
 check, 2 for bad input (a one-line message, never a traceback), 70 for an
 internal error, 74 when the output cannot be written, 130 on Ctrl-C, 141 when
@@ -17,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import logging
 import os
 import signal
 import sys
@@ -25,10 +31,49 @@ import threading
 from symclosure import __version__
 from symclosure.errors import CertificateError, SymclosureError
 
-__all__ = ["COMMANDS", "build_parser", "main"]
+__all__ = ["COMMANDS", "LOG_FORMAT", "build_parser", "main"]
 
 #: the subcommands, each a module with ``HELP``, ``add_arguments(parser)`` and ``run(args)``
-COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit", "audit-paper", "import-urdf")
+COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit", "audit-paper", "import-urdf", "sweep")
+
+
+#: Format of the ``-v`` log records on standard error.
+LOG_FORMAT = "%(asctime)s %(name)s %(levelname)s: %(message)s"
+
+
+class _StderrHandler(logging.StreamHandler):
+    """A handler that writes to the current ``sys.stderr`` (callers and tests may replace it)."""
+
+    @property
+    def stream(self):
+        return sys.stderr
+
+    @stream.setter
+    def stream(self, value):
+        pass
+
+
+def _configure_logging(verbosity: int):
+    """Send the ``symclosure`` loggers' records to stderr: INFO for ``-v``, DEBUG for ``-vv``; returns the undo."""
+    if not verbosity:
+        return lambda: None
+    logger = logging.getLogger("symclosure")
+    handler = _StderrHandler()
+    handler.setFormatter(logging.Formatter(LOG_FORMAT))
+    old_level = logger.level
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO if verbosity == 1 else logging.DEBUG)
+
+    def undo():
+        logger.removeHandler(handler)
+        logger.setLevel(old_level)
+
+    return undo
+
+
+def _add_verbose(parser, default) -> None:
+    parser.add_argument("-v", "--verbose", action="count", default=default,
+                        help="log the steps to standard error with timestamps (repeat for more detail)")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -45,11 +90,13 @@ def build_parser() -> argparse.ArgumentParser:
         description="Exact, certified form-closure of grasps (Krut et al., IEEE T-RO 2010).",
     )
     parser.add_argument("--version", action="version", version=f"symclosure {__version__}")
+    _add_verbose(parser, 0)
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         module = importlib.import_module(f"symclosure.cli.{name.replace('-', '_')}")
         p = sub.add_parser(name, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
+        _add_verbose(p, argparse.SUPPRESS)  # also after the command: symclosure certify FILE -v
         p.set_defaults(run=module.run)
     return parser
 
@@ -71,8 +118,11 @@ def main(argv=None) -> int:
         # Installed explicitly: a shell that starts a background job leaves SIGINT ignored.
         handlers = {signal.SIGINT: signal.signal(signal.SIGINT, signal.default_int_handler),
                     signal.SIGTERM: signal.signal(signal.SIGTERM, terminate)}
+    undo_logging = lambda: None  # noqa: E731
     try:
         args = build_parser().parse_args(argv)
+        undo_logging = _configure_logging(getattr(args, "verbose", 0))
+        logging.getLogger(__name__).info("symclosure %s %s", __version__, args.command)
         status = args.run(args)
         sys.stdout.flush()  # a full disk or closed pipe is reported here, not at interpreter exit
         return status
@@ -97,5 +147,6 @@ def main(argv=None) -> int:
         print("symclosure: interrupted", file=sys.stderr)
         return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
     finally:
+        undo_logging()
         for signum, previous in handlers.items():
             signal.signal(signum, previous if previous is not None else signal.SIG_DFL)

@@ -1,0 +1,33 @@
+"""Design sweeps (issue 13): the exact verdict of a hand model over a grid of configurations and parameters.
+
+* :mod:`symclosure.sweep.grid` — ``--vary NAME=A..B:N`` into exact rational grids;
+* :mod:`symclosure.sweep.point` — one point: loops, contacts, verdict (order 1, then 2), margin, digest;
+* :mod:`symclosure.sweep.runner` — a local process pool or a Dask cluster, chunk by chunk;
+* :mod:`symclosure.sweep.store` — atomic chunk files, so a sweep resumes;
+* :mod:`symclosure.sweep.driver` — :func:`sweep`, which returns a pandas DataFrame;
+* :mod:`symclosure.sweep.picture` — the 1-D strip and the 2-D verdict map.
+
+The package is itself callable, so ``symclosure.sweep(model, grid)`` is
+:func:`symclosure.sweep.driver.sweep` whether or not this package was imported
+first (docs/sweeps.rst).
+"""
+
+from __future__ import annotations
+
+import sys
+import types
+
+from symclosure.sweep.driver import plan, sweep
+from symclosure.sweep.grid import Axis, Grid, parse_vary
+
+__all__ = ["Axis", "Grid", "parse_vary", "plan", "sweep"]
+
+
+class _CallablePackage(types.ModuleType):
+    """``symclosure.sweep(...)`` calls :func:`sweep` (the package and the function share the name)."""
+
+    def __call__(self, *args, **kwargs):
+        return sweep(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallablePackage

@@ -1,0 +1,142 @@
+"""Runners: the chunks of a sweep on a local process pool or a Dask cluster, in any order.
+
+Each chunk is a range of grid indices evaluated by :func:`run_chunk` in a
+worker; the result comes back to this process, which writes it atomically
+(:class:`~symclosure.sweep.store.ChunkStore`) and keeps only the table rows.
+Results do not depend on the workers or their order: a point's row and report
+are functions of the point alone, and the table is sorted by grid index.
+
+* local (default): :class:`concurrent.futures.ProcessPoolExecutor`; a worker
+  that dies breaks the pool, which is started again and the unfinished chunks
+  re-run (each at most :data:`RETRIES` times);
+* ``dask="tcp://host:8786"``: a :class:`distributed.Client` on that scheduler;
+  Dask re-runs the tasks of a worker that dies (``retries``);
+* ``dask="local:N"``: a :class:`distributed.LocalCluster` of N one-thread workers.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import re
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+
+from symclosure.errors import InputError, SymclosureError
+
+__all__ = ["CONNECT_TIMEOUT", "RETRIES", "connect_dask", "run_chunk", "run_chunks"]
+
+#: seconds to reach a Dask scheduler before ``--dask ADDRESS`` is refused
+CONNECT_TIMEOUT = 5
+
+#: times a chunk is re-run after its worker died
+RETRIES = 3
+
+
+def run_chunk(spec, k: int, points: range) -> tuple[int, list, str]:
+    """Evaluate the points of chunk ``k``: its rows and its reports (JSON lines)."""
+    from symclosure.sweep.point import evaluate_point
+
+    rows, lines = [], []
+    for i in points:
+        row, report = evaluate_point(spec, i)
+        rows.append(row)
+        lines.append(json.dumps({"index": i, "digest": row["digest"], "report": report}, sort_keys=True,
+                                separators=(",", ":"), ensure_ascii=True) + "\n")
+    return k, rows, "".join(lines)
+
+
+def _context():
+    try:  # fork: the workers inherit the derived model (no import, no derivation)
+        return multiprocessing.get_context("fork")
+    except ValueError:  # pragma: no cover - not POSIX
+        return multiprocessing.get_context("spawn")
+
+
+def run_chunks(spec, store, todo: list[int], *, workers: int = 1, dask=None, on_done=None) -> None:
+    """Run the chunks ``todo`` and write each to ``store`` as it finishes (``on_done(points)`` after each)."""
+    if dask is not None:
+        return _run_dask(spec, store, todo, dask, on_done)
+    if workers <= 1:
+        for k in todo:
+            _, rows, reports = run_chunk(spec, k, store.chunk_range(k))
+            store.write(k, rows, reports)
+            if on_done:
+                on_done(len(rows))
+        return None
+    tries = {k: 0 for k in todo}
+    left = list(todo)
+    while left:
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=_context())
+        futures = {}
+        try:
+            for k in left:
+                futures[pool.submit(run_chunk, spec, k, store.chunk_range(k))] = k
+            pending = set(futures)
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for f in finished:
+                    k = futures[f]
+                    try:
+                        _, rows, reports = f.result()
+                    except BrokenProcessPool:
+                        continue
+                    store.write(k, rows, reports)
+                    left.remove(k)
+                    if on_done:
+                        on_done(len(rows))
+        except BrokenProcessPool:
+            pass
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+        for k in left:
+            tries[k] += 1
+            if tries[k] > RETRIES:
+                raise SymclosureError(f"sweep: a worker died {tries[k]} times on points {store.chunk_range(k).start}.."
+                                  f"{store.chunk_range(k).stop - 1} (out of memory?); the finished chunks are kept")
+    return None
+
+
+_LOCAL = re.compile(r"^local:(\d+)$")
+
+
+def connect_dask(address: str):
+    """A :class:`distributed.Client` for ``--dask`` (an address, or ``local:N``); one line if unreachable."""
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:  # pragma: no cover - a core dependency
+        raise InputError("--dask: dask.distributed is not installed (pip install 'dask[distributed]')") from None
+    m = _LOCAL.match(address.strip())
+    if m:
+        n = int(m.group(1))
+        if not 1 <= n <= (os.cpu_count() or 1) * 8:
+            raise InputError(f"--dask {address}: expected local:N with 1 <= N <= {(os.cpu_count() or 1) * 8}")
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=50)
+        return Client(cluster), cluster
+    if address.startswith("local"):
+        raise InputError(f"--dask {address}: expected local:N (N workers) or a scheduler address such as "
+                         f"tcp://127.0.0.1:8786")
+    try:
+        client = Client(address, timeout=f"{CONNECT_TIMEOUT}s")
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise InputError(f"--dask {address}: cannot reach a Dask scheduler within {CONNECT_TIMEOUT} s "
+                         f"({type(exc).__name__}); start one with 'dask scheduler' and 'dask worker ADDRESS'") from None
+    return client, None
+
+
+def _run_dask(spec, store, todo, client, on_done) -> None:
+    from distributed import as_completed
+
+    futures = [client.submit(run_chunk, spec, k, store.chunk_range(k), pure=False, retries=RETRIES) for k in todo]
+    try:
+        for f in as_completed(futures):
+            k, rows, reports = f.result()
+            store.write(k, rows, reports)
+            f.release()
+            if on_done:
+                on_done(len(rows))
+    finally:
+        for f in futures:
+            f.cancel()
