@@ -9,16 +9,19 @@ re-checked.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import replace
 
 from symclosure.core.certificate import Certificate, Certification, Undecided, format_number
 from symclosure.core.inputs import grasp_matrix, is_grasp, rationalize_matrix
-from symclosure.core.rational import rational_pieces
+from symclosure.core.rational import EXACT_LP, rational_pieces
 from symclosure.errors import CertificateError, FloatInputError, InputError, ShapeError, UnsupportedEntryError
 from symclosure.exact.parse import exact_matrix, is_rational_matrix
 from symclosure.verify.rational import check_report
 
 __all__ = ["certify", "default_names"]
+
+_log = logging.getLogger(__name__)
 
 
 def default_names(g: int, n: int) -> tuple[tuple[str, ...], tuple[str, ...]]:
@@ -147,11 +150,19 @@ def _certify_exact(M, columns, rows, method: str) -> Certification | Undecided:
     if not is_rational_matrix(matrix):
         from symclosure.core.algebraic import certify_irrational  # the irrational paths (issue 3)
 
+        _log.info("first order: M is %d x %d, irrational: the scaled-to-rational, algebraic and interval paths", n, g)
         result = certify_irrational(matrix, columns, rows, method)
         if isinstance(result, Undecided):
+            _log.info("undecided: %s", result.reason)
             return result
+        _log.info("%s on the %s path, found by %s", result.verdict.value, result.path, result.method)
     else:
+        _log.info("first order: M is %d x %d, rational: %s", n, g,
+                  "a float LP proposes, the exact rebuild checks" if method == "auto" else "exact LPs (cdd.gmp) only")
         verdict, E, weights, motion, basis_rows, free_cone, used = rational_pieces(matrix, g, method)
+        if method == "auto" and used == EXACT_LP:
+            _log.info("the float proposals gave no exact certificate: fallback to the exact LPs (cdd.gmp)")
+        _log.info("%s, found by %s", verdict.value, used)
         result = Certification(
             verdict=verdict,
             matrix=matrix,
@@ -163,7 +174,9 @@ def _certify_exact(M, columns, rows, method: str) -> Certification | Undecided:
             method=used,
         )
     entries = result.matrix if result.path == "rational" else [[format_number(x) for x in row] for row in result.matrix]
+    _log.info("independent verification (symclosure.verify)")
     check = check_report(entries, result.to_json())
+    _log.debug("verified: %s", "; ".join(check.checked))
     if not check.ok:
         raise CertificateError(
             "symclosure found a certificate that fails its own independent check; this is a bug, "
