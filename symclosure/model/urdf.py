@@ -47,11 +47,11 @@ from fractions import Fraction
 
 import sympy
 
+from symclosure import limits
 from symclosure.errors import InputError, LimitError, SignUndecidable
 from symclosure.exact.sign import is_zero, sign
 
 __all__ = [
-    "MAX_DECIMAL_EXPONENT",
     "MAX_URDF_JOINTS",
     "SIDE_KEYS",
     "import_urdf",
@@ -60,8 +60,6 @@ __all__ = [
     "urdf_to_model",
 ]
 
-#: Largest decimal exponent accepted in a URDF number (``1e40`` is refused): exact fractions stay small.
-MAX_DECIMAL_EXPONENT = 30
 #: Most joints read from one URDF (the symbolic derivation grows with every joint).
 MAX_URDF_JOINTS = 200
 #: Keys of a side file (TOML): the parts of a model that URDF cannot hold.
@@ -81,9 +79,9 @@ def _decimal(text, where: str) -> sympy.Rational:
     if not _DECIMAL.match(s):
         raise InputError(f"{where}: {text!r} is not a decimal number; expected e.g. 0.1, -2 or 1.5e-3")
     m = re.search(r"[eE]([+-]?\d+)$", s)
-    if m and abs(int(m.group(1))) > MAX_DECIMAL_EXPONENT:
-        raise LimitError(f"{where}: exponent {m.group(1)} in {s!r} exceeds "
-                         f"symclosure.model.urdf.MAX_DECIMAL_EXPONENT = {MAX_DECIMAL_EXPONENT}")
+    if m and (len(m.group(1)) > 12 or abs(int(m.group(1))) > limits.MAX_EXPONENT):
+        raise LimitError(f"{where}: the exponent of {s!r} is beyond {limits.MAX_EXPONENT}; write a plain decimal "
+                         "(limit symclosure.limits.MAX_EXPONENT)")
     f = Fraction(s)
     return sympy.Rational(f.numerator, f.denominator)
 
@@ -464,7 +462,13 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
     z = next((a for (jj, _), (_, _, a) in zip(chain, poses) if jj.type != "prismatic"), None)
     origins = [o for _, o, _ in poses]
     segs = [origins[i + 1] - origins[i] for i in range(len(origins) - 1)]
-    x = next((d / sympy.sqrt(d.dot(d)) for d in segs if not _vzero(d, where)), None)
+    # a tip frame: the one link fixed to the last phalanx away from its joint (a common URDF fingertip link)
+    last_joint = chain[-1][0]
+    tips = [lk for lk in chain[-1][1] if lk != last_joint.child
+            and not _vzero(frames.pose[lk][1] - origins[-1], where)]
+    tip_seg = frames.pose[tips[0]][1] - origins[-1] if len(tips) == 1 else None
+    x = next((d / sympy.sqrt(d.dot(d)) for d in segs + ([tip_seg] if tip_seg is not None else [])
+              if not _vzero(d, where)), None)
     if x is None:
         x = next((a for (jj, _), (_, _, a) in zip(chain, poses) if jj.type == "prismatic"), None)
     if z is None:
@@ -530,6 +534,12 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
                     ends.append(pad.pop("_end"))
                 else:
                     pad.pop("_end")
+    if tip is None and tip_seg is not None:  # the last phalanx ends at its tip link
+        tip = sympy.radsimp(tip_seg.dot(x))
+        if not _vzero(tip_seg - tip * x, where) or _sign(tip, where) < 0:
+            raise InputError(f"{path}: link {tips[0]!r}: the fingertip {_vec(origins[-1] + tip_seg)} is not on the "
+                             f"finger's line from {last_joint.name!r} (direction {_vec(x)}) at q = 0; expected a "
+                             "straight planar finger (or give its tip length in the side file)")
     if tip is None:  # the last phalanx ends where its farthest pad does
         tip = sympy.Integer(0)
         for e in ends:
@@ -813,8 +823,10 @@ def _value(v) -> str:
         return str(v)
     if isinstance(v, str):
         return _string(v)
-    if isinstance(v, (decimal.Decimal, Fraction, sympy.Basic)):
-        return _string(_text(sympy.Rational(str(v))) if isinstance(v, decimal.Decimal) else _text(v))
+    if isinstance(v, decimal.Decimal):  # the side file's decimal text, read exactly (and bounded) by the model reader
+        return _string(str(v))
+    if isinstance(v, (Fraction, sympy.Basic)):
+        return _string(_text(v))
     if isinstance(v, (list, tuple)):
         return "[" + ", ".join(_value(x) for x in v) + "]"
     if isinstance(v, dict):

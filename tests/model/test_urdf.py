@@ -251,7 +251,7 @@ def _refused(text, match, side=SIDE_ONE, exc=InputError, **kw):
     with pytest.raises(exc) as info:
         urdf_to_model(text, "hand.urdf", side, **kw)
     msg = str(info.value)
-    assert "\n" not in msg and msg.startswith("hand.urdf") or msg.startswith("side"), msg
+    assert "\n" not in msg and (msg.startswith("hand.urdf") or msg.startswith("side")), msg
     assert match in msg, msg
 
 
@@ -309,7 +309,10 @@ def test_bad_urdf_is_refused_in_one_line(text, match):
 
 
 def test_exponents_are_bounded():
-    _refused(_finger('<origin xyz="2e40 0 0"/><axis xyz="0 0 1"/>'), "MAX_DECIMAL_EXPONENT = 30", exc=LimitError)
+    _refused(_finger('<origin xyz="2e40000 0 0"/><axis xyz="0 0 1"/>'), "limit symclosure.limits.MAX_EXPONENT",
+             exc=LimitError)
+    _refused(_finger('<origin xyz="2e-99999999999999999999 0 0"/><axis xyz="0 0 1"/>'),
+             "limit symclosure.limits.MAX_EXPONENT", exc=LimitError)
 
 
 def test_palm_moved_by_a_joint_is_refused():
@@ -346,3 +349,134 @@ def test_cli_bad_input_exits_2_with_one_line(tmp_path, capsys, argv, match):
 def test_cli_refuses_a_missing_file(tmp_path, capsys):
     assert main(["import-urdf", str(tmp_path / "none.urdf"), "-o", str(tmp_path / "o.toml")]) == 2
     assert "none.urdf: no such file; expected a URDF file" in capsys.readouterr().err
+
+
+# --------------------------------------------------------------------------- the mapping against URDF's own kinematics
+
+_S = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1), (2, 0, 0), (1, 2, 2), (2, 1, 2), (3, 0, 0), ("1/2", 0, 0),
+      (0, 0, 7), (2, 2, 1), (0, 3, 0)]  # 1 + |s|^2 = 2^a 5^b: the Cayley rotation has decimal entries
+
+
+def _cayley(s):
+    s = [sympy.Rational(str(x)) for x in s]
+    S = sympy.Matrix([[0, -s[2], s[1]], [s[2], 0, -s[0]], [-s[1], s[0], 0]])
+    return (sympy.eye(3) - S) * (sympy.eye(3) + S).inv()
+
+
+def _dec(x) -> str:
+    d = sympy.Rational(x)
+    text = str(sympy.Float(d, 40)).rstrip("0").rstrip(".")
+    assert sympy.Rational(text) == d, (x, text)  # an exact decimal
+    return text
+
+
+def _rodrigues(a, c, s):
+    K = sympy.Matrix([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return sympy.eye(3) + s * K + (1 - c) * K * K
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_imported_finger_moves_as_the_urdf_says(seed):
+    """An independent forward kinematics of the URDF (Rodrigues' formula, joint by joint) gives the imported
+    finger's phalanx frames exactly, at random configurations with rational cosines (eq. 11: the same points)."""
+    import random
+
+    rng = random.Random(seed)
+    R0 = _cayley(rng.choice(_S))
+    x, z = R0[:, 0], R0[:, 2]
+    n = rng.randint(1, 4)
+    kinds = ["revolute"] + [rng.choice(["revolute", "revolute", "prismatic"]) for _ in range(n - 1)]
+    lengths = [sympy.Rational(rng.randint(1, 8), rng.choice([1, 2, 4, 5])) for _ in range(n)]
+    base = [sympy.Rational(rng.randint(-9, 9), rng.choice([1, 2, 10])) for _ in range(3)]
+    links = "".join(f'<link name="l{i}"/>' for i in range(n + 1))
+    joints = []
+    for i in range(n):
+        xyz = base if i == 0 else [lengths[i - 1] * e for e in x]
+        axis = z if kinds[i] == "revolute" else x
+        joints.append(f'<joint name="q_{i + 1}" type="{kinds[i]}"><parent link="l{i}"/><child link="l{i + 1}"/>'
+                      f'<origin xyz="{" ".join(map(_dec, xyz))}" rpy="0 0 0"/>'
+                      f'<axis xyz="{" ".join(map(_dec, axis))}"/></joint>')
+    tip = rng.choice([True, False])  # a fingertip link gives the last length (and the direction of one joint)
+    last = (f'<link name="tip"/><joint name="t" type="fixed"><parent link="l{n}"/><child link="tip"/>'
+            f'<origin xyz="{" ".join(_dec(lengths[-1] * e) for e in x)}"/></joint>')
+    if n == 1:
+        tip = True
+    text = f'<robot name="r">{links}{"".join(joints)}{last}</robot>'
+    side = {"object": {"motions": "spatial"}, "contacts": [{"finger": "f1", "phalanx": 1, "location": 0}],
+            "fingers": [{"joint": "q_1"} if tip else {"joint": "q_1", "tip": str(lengths[-1])}]}
+    data, _ = urdf_to_model(text, "random.urdf", side)
+    finger = _load(data).grasp.hand.fingers[0]
+    assert finger.lengths == tuple(lengths)
+    from symclosure.model.fingers import phalanx_frames
+
+    frames = phalanx_frames(finger)
+    for trial in range(2):
+        values, R, o = {}, sympy.eye(3), sympy.zeros(3, 1)
+        for i in range(n):
+            q = sympy.Symbol(f"q_{i + 1}", real=True)
+            o = o + R * sympy.Matrix(base if i == 0 else [lengths[i - 1] * e for e in x])
+            if kinds[i] == "revolute":
+                t = sympy.Rational(rng.randint(-5, 5), rng.randint(1, 5))
+                c, s = (1 - t**2) / (1 + t**2), 2 * t / (1 + t**2)
+                values.update({sympy.cos(q): c, sympy.sin(q): s})
+                R = R * _rodrigues(z, c, s)
+            else:
+                d = sympy.Rational(rng.randint(-5, 5), rng.randint(1, 3))
+                values[q] = d
+                o = o + R * (d * x)
+            Rm, om = frames[i]
+            assert sympy.expand(om.xreplace(values)) == o  # the joint's position
+            assert sympy.expand(Rm.xreplace(values)) == R * R0  # the phalanx frame: the link's rotation, then the base's
+
+
+def test_tip_link_off_the_line_is_refused():
+    more = '<link name="tip"/><joint name="t" type="fixed"><parent link="p2"/><child link="tip"/>' \
+           '<origin xyz="1 1 0"/></joint>'
+    _refused(_finger(more=more), "link 'tip': the fingertip (31/10, 1, 0) is not on the finger's line")
+
+
+def test_tip_link_gives_the_last_length():
+    more = '<link name="tip"/><joint name="t" type="fixed"><parent link="p2"/><child link="tip"/>' \
+           '<origin xyz="0.75 0 0"/></joint>'
+    data, _ = urdf_to_model(_finger(more=more), "one.urdf", SIDE_ONE)
+    assert data["fingers"][0]["lengths"] == ["2", "3/4"]
+
+
+def test_yourdfpy_disagreeing_or_failing_is_refused(monkeypatch):
+    import yourdfpy
+
+    real = yourdfpy.URDF.load
+
+    def other(*args, **kwargs):
+        u = real(*args, **kwargs)
+        u.robot.joints[0].parent = "p2"
+        return u
+
+    monkeypatch.setattr(yourdfpy.URDF, "load", staticmethod(other))
+    _refused(_finger(), "hand.urdf: yourdfpy reads another structure than symclosure")
+
+    def fail(*args, **kwargs):
+        raise KeyError("name")
+
+    monkeypatch.setattr(yourdfpy.URDF, "load", staticmethod(fail))
+    _refused(_finger(), "hand.urdf: yourdfpy cannot read it (KeyError: 'name')")
+
+
+def test_yourdfpy_reads_numbers_it_cannot_parse_as_an_error():
+    _refused(_finger(more='<link name="w"><inertial><mass value="heavy"/></inertial></link>'
+                          '<joint name="c" type="fixed"><parent link="p2"/><child link="w"/></joint>'),
+             "hand.urdf: yourdfpy cannot read it (ValueError")
+
+
+def test_written_toml_reads_back_the_same_values():
+    """Names with quotes, backslashes, newlines and non-ASCII survive; numbers stay exact strings."""
+    import decimal
+    import tomllib
+
+    data = {"model": {"name": 'a "quoted"\\ name\nwith ünïcode\t\x01'},
+            "object": {"motions": ["u_x"], "shape": {"kind": "box", "size": [decimal.Decimal("0.1"), 2]}},
+            "contacts": [{"finger": "f1", "point": [sympy.Rational(1, 3), True]}]}
+    back = tomllib.loads(model_toml(data, "header line\nsecond", ["a note"]))
+    assert back["model"] == data["model"]
+    assert back["object"]["shape"]["size"] == ["0.1", 2]
+    assert back["contacts"] == [{"finger": "f1", "point": ["1/3", True]}]
