@@ -34,7 +34,7 @@ from symclosure.errors import CertificateError, SymclosureError
 __all__ = ["COMMANDS", "LOG_FORMAT", "build_parser", "main"]
 
 #: the subcommands, each a module with ``HELP``, ``add_arguments(parser)`` and ``run(args)``
-COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit", "audit-paper", "import-urdf", "sweep")
+COMMANDS = ("certify", "check", "plot", "derive", "show", "forces", "audit", "audit-paper", "import-urdf", "sweep", "boundaries")
 
 
 #: Format of the ``-v`` log records on standard error.

@@ -226,3 +226,34 @@ def test_boundary_curves_in_two_dimensions():
         return certify(M.xreplace({x: a, y: b})).verdict.value
     assert verdict(0, 1) == verdict(F(1, 2), 1) == "not-form-closed"  # y > x^2 and x < 1: torque ratio < 0
     assert verdict(0, -1) == "form-closed"
+
+
+def test_command_line(tmp_path, capsys):
+    from symclosure.cli import main
+
+    path = tmp_path / "square.toml"
+    path.write_text(SQUARE)
+    assert main(["boundaries", str(path), "--vary", "s=-1..1"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[1:3] == ["  form-closed for s in [-1, 0)", "  undetermined for s in [0, 1]"]
+    assert main(["boundaries", str(path), "--vary", "s=-1/2..1/2", "--json"]) == 0
+    import json
+
+    data = json.loads(capsys.readouterr().out)
+    assert [p["verdict"] for p in data["pieces"]] == ["form-closed", "undetermined"] and data["polynomials"] == ["s"]
+
+
+@pytest.mark.parametrize("vary, says", [
+    ("s=1..-1", "empty or reversed"),
+    ("q=0..1", "not a coordinate of the model"),
+    ("s=0..1e-3.5", "upper bound"),
+    ("psi_z=0..1", "is an angle"),
+])
+def test_command_line_bad_input_is_one_line_and_status_2(tmp_path, capsys, vary, says):
+    from symclosure.cli import main
+
+    path = tmp_path / "square.toml"
+    path.write_text(SQUARE)
+    assert main(["boundaries", str(path), "--vary", vary]) == 2
+    err = capsys.readouterr().err
+    assert says in err and err.count("\n") == 1
