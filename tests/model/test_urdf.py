@@ -480,3 +480,47 @@ def test_written_toml_reads_back_the_same_values():
     assert back["model"] == data["model"]
     assert back["object"]["shape"]["size"] == ["0.1", 2]
     assert back["contacts"] == [{"finger": "f1", "point": ["1/3", True]}]
+
+
+FIG3D_URDF = """<robot name="fig3d_jaws">
+  <link name="palm"/>
+  <link name="jaw1"><collision name="tip1"><geometry><sphere radius="0.5"/></geometry></collision></link>
+  <link name="jaw2"><collision name="tip2"><geometry><sphere radius="0.5"/></geometry></collision></link>
+  <joint name="x_1" type="prismatic"><parent link="palm"/><child link="jaw1"/>
+    <origin xyz="-0.5 0 0"/><axis xyz="1 0 0"/><limit lower="-2" upper="0" effort="1" velocity="1"/></joint>
+  <joint name="x_2" type="prismatic"><parent link="palm"/><child link="jaw2"/>
+    <origin xyz="0.5 0 0"/><axis xyz="1 0 0"/><limit lower="0" upper="2" effort="1" velocity="1"/></joint>
+</robot>"""
+
+
+def test_geometric_grasp_from_urdf_pads_goes_to_order_2(tmp_path, capsys):
+    """Fig. 3d's jaws with rounded tips (URDF spheres) on its box: contacts by pad and feature, the cable from
+    the side file; the imported model and the same model written by hand give the same report (order 2)."""
+    import json
+    import tomllib
+
+    fig3d = tomllib.loads((ROOT / "derivations" / "fig3d.toml").read_text())
+    side = {k: v for k, v in fig3d.items() if k != "fingers"}
+    side["fingers"] = [{"joint": "x_1", "name": "jaw1"}, {"joint": "x_2", "name": "jaw2"}]
+    (tmp_path / "side.toml").write_text(model_toml(side))
+    (tmp_path / "jaws.urdf").write_text(FIG3D_URDF)
+    by_hand = dict(fig3d)
+    by_hand["fingers"] = [
+        {"name": f"jaw{i}", "joints": [{"name": f"x_{i}", "kind": "prismatic"}], "lengths": [0],
+         "base": {"position": [s, 0, 0]}, "pads": [{"name": f"tip{i}", "phalanx": 1, "kind": "rounded",
+                                                    "center": [0, 0], "radius": "1/2"}]}
+        for i, s in ((1, "-1/2"), (2, "1/2"))]
+    (tmp_path / "by_hand.toml").write_text(model_toml(by_hand))
+    assert main(["import-urdf", str(tmp_path / "jaws.urdf"), "--side", str(tmp_path / "side.toml"),
+                 "-o", str(tmp_path / "imported.toml")]) == 0
+    reports = []
+    for name in ("imported", "by_hand"):
+        capsys.readouterr()
+        assert main(["certify", str(tmp_path / f"{name}.toml"), "--json"]) == 0
+        reports.append(json.loads(capsys.readouterr().out))
+    a, b = reports
+    assert a["matrix"] == b["matrix"] and a["verdict"] == b["verdict"] and a["order"] == b["order"] == 2
+    assert a["second_order"] == b["second_order"]
+    ref = load(ROOT / "derivations" / "fig3d.toml")  # point tips: the same M at first order (eq. 56)
+    imported = load(tmp_path / "imported.toml")
+    assert imported.matrix.at(imported.configuration) == ref.matrix.at(ref.configuration)
