@@ -75,7 +75,8 @@ def load_model(path, at):
     digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
     model = loads(text, str(path))
     configuration = {k: _exact_text(v) for k, v in model.configuration_with(parse_assignments(at, "--at")).items()}
-    _log.info("derive M (eq. 34) of %s at %s", model.name, configuration or "no coordinates")
+    _log.info("derive M (eq. 34) of %s at %s", model.name,
+              ", ".join(f"{k} = {v}" for k, v in configuration.items()) or "no coordinates")
     try:
         M = model.matrix.at(configuration)
     except InputError as exc:  # name the file in configuration errors
@@ -139,7 +140,7 @@ def run(args) -> int:
             _log.info("first order is undetermined: order 2 from the model's shapes")
             system = system_from_model(model, parse_assignments([f"{k}={v}" for k, v in configuration.items()]))
             second = certify_second_order(system, order=args.series_order)
-            _log.info("order 2: %s", getattr(second, "verdict", "undecided"))
+            _log.info("order 2: %s", getattr(getattr(second, "verdict", None), "value", "undecided"))
             if args.json:
                 print(json.dumps({**second.to_json(), "model": model_block(args.file, model, configuration, digest)},
                                  indent=2))
