@@ -2,8 +2,8 @@
 
 Systems: disguised random ones of each verdict (bench_certify's generator) and
 near-degenerate ones with margins 1e-9, 1e-12, 1e-15 as exact rationals (rows
-h_i + eps s_i w*, built as in tests/core/test_cone.py, verdict known by
-construction), of sizes 6x8, 15x20, 30x40 (default) and 60x100, 200x300 (--big).
+h_i + eps s_i w*, from benchmarks/systems.py, which the tests use too; verdict
+known by construction), of sizes 6x8, 15x20, 30x40 (default) and 60x100, 200x300 (--big).
 For each tool: time of one run and wrong verdicts. symclosure's certificates
 are re-verified by the independent verifier; cdd.gmp is given --cdd-limit
 seconds per system (in a child process) and counted as "timeout" beyond.
@@ -23,29 +23,14 @@ from fractions import Fraction as F
 
 import cdd.gmp as cdd
 
-from bench_certify import _disguise, float_test, random_system
+from bench_certify import float_test, random_system
+from systems import near_degenerate
 from symclosure import Verdict, certify
-from symclosure.exact.linalg import integer_rows, kernel, rank
+from symclosure.exact.linalg import integer_rows, rank
 from symclosure.verify.rational import check_report
 
 SMALL = [(6, 8), (15, 20), (30, 40)]
 BIG = [(60, 100), (200, 300)]
-
-
-def near_degenerate(g: int, n: int, eps: F, rng: random.Random, strict: bool):
-    """Form-closed (strict False) or not (strict True) with margin eps, disguised."""
-    wstar = [rng.randint(1, 5) * rng.choice((-1, 1)) for _ in range(g)]
-    Z = kernel([wstar], g)
-    lam = [rng.randint(1, 9) for _ in range(n)]
-    C = [[F(rng.randint(-9, 9)) for _ in range(g - 1)] for _ in range(n - 1)]
-    C.append([-sum(l * c[k] for l, c in zip(lam, C)) / lam[-1] for k in range(g - 1)])
-    s = [F(rng.randint(-9, 9)) for _ in range(n - 1)]
-    s.append(-sum(l * x for l, x in zip(lam, s)) / lam[-1])
-    if strict:
-        s = [F(1)] * n
-    rows = [[sum(c[k] * Z[k][j] for k in range(g - 1)) + eps * si * wstar[j] for j in range(g)] for c, si in zip(C, s)]
-    assert rank(rows, g) == g
-    return _disguise(rows, rng, False)
 
 
 def cdd_verdict(M) -> str:
@@ -84,7 +69,7 @@ def timed_cdd(M, limit: float):
     return queue.get(), time.perf_counter() - t
 
 
-def systems(sizes, rng):
+def cases(sizes, rng):
     for g, n in sizes:
         for kind in Verdict:
             yield f"{g}x{n} random {kind.value}", random_system(g, n, kind, rng, False), kind
@@ -99,7 +84,7 @@ def run(sizes, seed: int, limit: float) -> None:
     timeouts = 0
     print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'how':>8s} {'cdd.gmp s':>10s} {'float s':>8s}"
           f" {'cdd/sym':>8s} {'sym/float':>9s}")
-    for name, M, kind in systems(sizes, rng):
+    for name, M, kind in cases(sizes, rng):
         t = time.perf_counter()
         r = certify(M)
         ts = time.perf_counter() - t

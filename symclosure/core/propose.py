@@ -145,14 +145,14 @@ def pivot_columns(A: np.ndarray, k: int | None = None) -> list[int]:
             rest -= tau * np.outer(v, v @ rest)
             R[i, i] = beta
             R[i + 1 :, i] = 0.0
-        for j in range(i + 1, nc):
-            if vn1[j] == 0:
-                continue
-            temp = max(1.0 - (abs(R[i, j]) / vn1[j]) ** 2, 0.0)
-            if temp * (vn1[j] / vn2[j]) ** 2 <= tol3z:
+        js = i + 1 + np.flatnonzero(vn1[i + 1 :] != 0)  # the norm downdate, vectorised
+        if len(js):
+            temp = np.maximum(1.0 - (np.abs(R[i, js]) / vn1[js]) ** 2, 0.0)
+            again = temp * (vn1[js] / vn2[js]) ** 2 <= tol3z
+            down = js[~again]
+            vn1[down] *= np.sqrt(temp[~again])
+            for j in js[again]:  # cancellation ate half the digits: recompute
                 vn1[j] = vn2[j] = np.linalg.norm(R[i + 1 :, j]) if i + 1 < m else 0.0
-            else:
-                vn1[j] *= np.sqrt(temp)
     return [int(j) for j in perm[:k]]
 
 

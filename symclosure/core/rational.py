@@ -25,13 +25,15 @@ from __future__ import annotations
 from fractions import Fraction
 from math import lcm
 
+import flint
 import numpy as np
 
+from symclosure.core.blocks import fmpq, fraction, integer_matrix, solve_columns, submatrix
 from symclosure.exact import linalg
 from symclosure.core.certificate import FreeCone, Verdict
 from symclosure.core.propose import pivot_columns, pivot_rows, propose_split
 
-__all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "exact_split", "rational_pieces"]
+__all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "basis_rows_of", "exact_split", "rational_pieces"]
 
 Vector = tuple[Fraction, ...]
 #: Method label: the HiGHS proposal, rebuilt and checked exactly.
@@ -94,46 +96,65 @@ def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], lis
     return [E[k] for k in B], J
 
 
-def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
+def _candidates(values: np.ndarray, scale=None) -> list[list[Fraction]]:
+    """The distinct roundings of ``values`` at each of ``_BITS`` (each divided by ``scale``), short first."""
+    out = []
+    for bits in _BITS:
+        vals = _round(values, bits)
+        if vals is None:
+            continue
+        if scale is not None:
+            vals = [x / s for x, s in zip(vals, scale)]
+        if vals not in out:
+            out.append(vals)
+    return out
+
+
+def _complete_weights(Mz, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
     """Weights on E: proposed (rounded, > 0) on E - B, solved exactly on B; None unless all > 0.
 
     Short rationals are tried first, for readable certificates; then the floats'
-    exact values, so that no small proposed weight is flushed to 0.
+    exact values, so that no small proposed weight is flushed to 0. One exact
+    solve (FLINT) serves every rounding: one right-hand side each.
     """
-    for bits in _BITS:
-        if others:
-            vals = _round(proposed[others], bits)
-            if vals is None or any(x <= 0 for x in vals):
-                continue
-            # Weights proposed for the scaled rows M_i / m_i are y_i / m_i for M (exactly).
-            lam = {i: x / m[i] for i, x in zip(others, vals)}
-        else:
-            lam = {}
-        if B:
-            rhs = [-sum((lam[i] * M[i][j] for i in others), Fraction(0)) for j in J]
-            if not others:  # lambda_B^T M_B = 0 with M_BJ nonsingular forces lambda_B = 0
-                return None
-            lam.update(zip(B, linalg.solve([list(col) for col in zip(*block)], rhs)))
-        if lam and all(x > 0 for x in lam.values()):
+    # Weights proposed for the scaled rows M_i / m_i are y_i / m_i for M (exactly).
+    cands = [c for c in _candidates(proposed[others], [m[i] for i in others]) if all(x > 0 for x in c)] if others else []
+    if not B:
+        return dict(zip(others, cands[0])) if cands else None
+    if not cands:  # lambda_B^T M_B = 0 with M_BJ nonsingular forces lambda_B = 0
+        return None
+    L = flint.fmpq_mat(len(others), len(cands), [fmpq(c[k]) for k in range(len(others)) for c in cands])
+    rhs = -(flint.fmpq_mat(submatrix(Mz, others, J).transpose()) * L)
+    X = solve_columns(block.transpose(), rhs)
+    for c, vals in enumerate(cands):
+        if all(X[k, c] > 0 for k in range(len(B))):
+            lam = dict(zip(others, vals))
+            lam.update((i, fraction(X[k, c])) for k, i in enumerate(B))
             return lam
     return None
 
 
-def _complete_motion(M, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
+def _complete_motion(Mz, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
     """A motion: proposed (rounded) off J, solved exactly on J so that M_E w = 0;
     None unless M_i w > 0 on every row off E. Short rationals are tried first, then the floats' exact values."""
     free = [j for j in range(g) if j not in J]
-    for bits in _BITS:
-        vals = _round(proposed[free], bits) if free else []
-        if vals is None:
-            return None
-        w = dict(zip(free, vals))
-        if J:
-            rhs = [-sum((M[i][j] * w[j] for j in free), Fraction(0)) for i in B]
-            w.update(zip(J, linalg.solve(block, rhs)))
-        w = [int(x) for x in linalg.primitive([w[j] for j in range(g)])]
-        if all(sum(a * b for a, b in zip(M[i], w)) > 0 for i in rest):
-            return tuple(Fraction(x) for x in w)
+    cands = _candidates(proposed[free]) if free else [[]]
+    if not cands:
+        return None
+    W = flint.fmpq_mat(g, len(cands))
+    for c, vals in enumerate(cands):
+        for j, x in zip(free, vals):
+            W[j, c] = fmpq(x)
+    if J:
+        rhs = -(flint.fmpq_mat(submatrix(Mz, B, free)) * flint.fmpq_mat(len(free), len(cands), [W[j, c] for j in free for c in range(len(cands))])) if free else flint.fmpq_mat(len(B), len(cands))
+        X = solve_columns(block, rhs)
+        for a, j in enumerate(J):
+            for c in range(len(cands)):
+                W[j, c] = X[a, c]
+    MW = flint.fmpq_mat(submatrix(Mz, rest, range(g))) * W
+    for c in range(len(cands)):
+        if all(MW[k, c] > 0 for k in range(len(rest))):
+            return linalg.primitive([fraction(W[j, c]) for j in range(g)])
     return None
 
 
@@ -161,22 +182,51 @@ def _exact_from_proposal(M, g: int):
     E = sorted(p.equalities)
     rest = [i for i in range(n) if i not in p.equalities]
     B, J = _pivot_block(M, A, E, g)
-    block = [[M[i][j] for j in J] for i in B]
+    Mz = integer_matrix(M, g)
+    block = submatrix(Mz, B, J)
 
     weights = None
     if E:
         others = [i for i in E if i not in B]
-        lam = _complete_weights(M, B, J, block, others, p.weights, m)
+        lam = _complete_weights(Mz, B, J, block, others, p.weights, m)
         if lam is None:
             return None
         weights = linalg.primitive([lam.get(i, Fraction(0)) for i in range(n)])
 
     motion = None
     if rest:
-        motion = _complete_motion(M, B, J, block, rest, p.motion / c, g)
+        motion = _complete_motion(Mz, B, J, block, rest, p.motion / c, g)
         if motion is None:
             return None
     return frozenset(E), weights, motion
+
+
+_PRIME = (1 << 61) - 1  # a Mersenne prime: ranks mod p (nmod_mat) are FLINT's fastest
+
+
+def basis_rows_of(M, g: int) -> tuple[int, ...]:
+    """g rows of M (rank g, integer rows) whose g x g submatrix is nonsingular: the first ones greedily.
+
+    The greedy choice is made modulo a 61-bit prime (FLINT's nmod_mat, about
+    100x faster than the exact echelon form at 60 x 100): a submatrix that is
+    nonsingular mod p has a nonzero determinant, so the choice is proved. In
+    the rare case that p divides every such minor, the exact echelon form decides.
+
+    >>> basis_rows_of([[1, 0], [2, 0], [0, 1]], 2)
+    (0, 2)
+    """
+    if len(M) >= g:
+        T = flint.nmod_mat(integer_matrix(M, g).transpose(), _PRIME)
+        R, r = T.rref()
+        if r == g:
+            pivots = []
+            for i in range(g):
+                j = pivots[-1] + 1 if pivots else 0
+                while R[i, j] == 0:
+                    j += 1
+                pivots.append(j)
+            return tuple(pivots)
+    return tuple(linalg.independent_rows(M, g))
 
 
 def exact_split(M, g: int):
@@ -215,7 +265,7 @@ def rational_pieces(matrix, g: int, method: str = "auto"):
         lineality = [_line(v) for v in linalg.kernel(matrix, g)]
         if len(E) == n and not lineality:
             verdict = Verdict.FORM_CLOSED
-            basis_rows = tuple(linalg.independent_rows(matrix, g))
+            basis_rows = basis_rows_of(matrix, g)
         else:
             verdict = Verdict.UNDETERMINED
             if motion is None:  # every row an equality: any kernel vector moves freely

@@ -17,21 +17,16 @@ from fractions import Fraction
 import flint
 import numpy as np
 
-from symclosure.core.propose import pivot_columns, propose_split
+from symclosure.core.blocks import integer_matrix, solve_columns, submatrix
+from symclosure.core.propose import pivot_columns, pivot_rows, propose_split
 from symclosure.exact import linalg
 
 __all__ = ["reduced_basis", "reduced_split"]
 
 
 _MAXC = 1e3  # maxvol swaps only while C is badly scaled
-
-
-def _fz(rows):
-    return flint.fmpz_mat(len(rows), len(rows[0]), [int(x) for r in rows for x in r])
-
-
-def _sub(Mz, rows, cols):
-    return flint.fmpz_mat(len(rows), len(cols), [Mz[i, j] for i in rows for j in cols])
+_UPDATE = 1e5  # a swap with a pivot above this recomputes C; below it, a rank-one float update
+_PRECS = (128, 256, 512)  # bits of the ball-arithmetic solve for C's floats; exact beyond
 
 
 def _piv(A, r):
@@ -39,30 +34,102 @@ def _piv(A, r):
     return pivot_columns(A, min(r, A.shape[1]))
 
 
+def scaled_floats(M) -> np.ndarray:
+    """Floats of M's rows over their largest entries (each correctly rounded; huge integers too).
+
+    >>> scaled_floats([[2, -1], [0, 0]]).tolist()
+    [[1.0, -0.5], [0.0, 0.0]]
+    """
+    out = []
+    for row in M:
+        m = max(abs(y) for y in row) or 1
+        out.append([x / m for x in row])
+    return np.array(out, dtype=float)
+
+
+def _c_floats(Mz, R, J) -> np.ndarray | None:
+    """Floats of ``C = M_J M_RJ^{-1}`` (n x r), close to the exact values; None if M_RJ looks singular.
+
+    Floats only propose, so C need not be exact: FLINT's ball-arithmetic LU
+    (Arb, ``algorithm="approx"``) at 128 bits, more if ``C_R = I`` is not met to
+    1e-12; an exact solve when 512 bits are not enough. An exact C (huge
+    rationals, 11 s at 200 x 300) was the cost of this step before.
+    """
+    n, r = Mz.nrows(), len(R)
+    A = submatrix(Mz, R, J).transpose()
+    B = submatrix(Mz, range(n), J).transpose()
+    old = flint.ctx.prec
+    try:
+        for prec in _PRECS:
+            flint.ctx.prec = prec
+            try:
+                X = flint.arb_mat(A).solve(flint.arb_mat(B), algorithm="approx")
+            except ZeroDivisionError:  # singular to this precision
+                continue
+            C = np.array([float(x.mid()) for x in X.entries()]).reshape(r, n).T
+            if np.all(np.isfinite(C)) and np.max(np.abs(C[R] - np.eye(r))) <= 1e-12:
+                return C
+    finally:
+        flint.ctx.prec = old
+    if A.rank() != r:
+        return None
+    X = A.solve(B)  # fmpq_mat r x n, exact
+    return np.array([float(x) for x in X.entries()]).reshape(r, n).T
+
+
 def reduced_basis(M, Mz, g, sweeps=6):
-    """Floats of ``C = M_J M_RJ^{-1}`` (exact, FLINT's p-adic solve), rows R and columns J.
+    """Floats of ``C = M_J M_RJ^{-1}``, rows R and columns J (M_RJ nonsingular, proved by FLINT).
 
     ``C`` is the identity on the rows R and spans the column space of M, so
     ``lambda^T C = 0`` iff ``lambda^T M = 0``; maxvol swaps of R keep
     ``|C| <= 1e3``, which removes a disguise of the columns and a margin that
-    scales one direction of w.
+    scales one direction of w. A swap of row ``R_k`` for row i is the rank-one
+    update ``C -= C[:, k] (C[i] - e_k) / C_ik`` (Sherman-Morrison), in floats when
+    ``|C_ik| <= 1e5``; columns K with larger entries swap a block of rows at once
+    (those of largest volume in ``C[:, K]``) and C is recomputed.
     """
     n = len(M)
-    A = np.array([[x / (max(abs(y) for y in row) or 1) for x in row] for row in M], dtype=float)
+    A = scaled_floats(M)
     r = Mz.rank()
     R = sorted(_piv(A.T, r))
     J = sorted(_piv(A[R], r))
-    if _sub(Mz, R, J).rank() != r:
+    if submatrix(Mz, R, J).rank() != r:
         R, J = linalg.pivot_basis(M, g)
-    MJt = _sub(Mz, range(n), J).transpose()
+    C = _c_floats(Mz, R, J)
+    if C is None:  # pragma: no cover - M_RJ is nonsingular (proved above)
+        R, J = linalg.pivot_basis(M, g)
+        C = _c_floats(Mz, R, J)
+    R0, C0 = list(R), C
+    s = 0
     for s in range(sweeps + 1):
-        X = _sub(Mz, R, J).transpose().solve(MJt)  # fmpq_mat r x n, X^T = C
-        C = np.array([float(x) for x in X.entries()]).reshape(r, n).T
         i, k = np.unravel_index(np.argmax(np.abs(C)), C.shape)
         if abs(C[i, k]) <= _MAXC or s == sweeps:
-            return C, R, J, r, s
+            break
+        K = np.flatnonzero(np.max(np.abs(C), axis=0) > _UPDATE)
+        if len(K):  # a float update would cancel entries this large: swap a block, then recompute
+            # rows I of largest volume in C's bad columns K: det M_RJ grows by |det C_IK|
+            I = [int(x) for x in pivot_rows(C[:, K], len(K))]
+            keep = {R[j] for j in range(r)} - {R[j] for j in K}
+            if keep.isdisjoint(I):
+                for j, x in zip(K, I):
+                    R[j] = x
+            else:  # pragma: no cover - rows of R outside K are zero in C's columns K
+                R[k] = int(i)
+            C = _c_floats(Mz, R, J)
+            if C is None:  # pragma: no cover - the swap multiplied a nonzero det by |C_ik|
+                R, C = R0, C0
+                break
+            continue
         R[k] = int(i)  # |det M_RJ| grows by the factor |C_ik|
-        R.sort()  # keeps C's columns in R order (recomputed)
+        v = C[i].copy()
+        v[k] -= 1.0
+        C = C - np.outer(C[:, k], v) / C[i, k]  # absolute error about 1e-16 |C_ik|
+        C[i] = 0.0
+        C[i, k] = 1.0
+    if s and submatrix(Mz, R, J).rank() != r:  # pragma: no cover - each swap multiplies det by |C_ik| >= 1e3
+        R, C = R0, C0
+    order = np.argsort(R)  # C's columns in R order
+    return C[:, order], sorted(R), J, r, s
 
 
 def reduced_split(M, g: int, timings=None):
@@ -76,7 +143,7 @@ def reduced_split(M, g: int, timings=None):
     """
     t0 = time.perf_counter()
     n = len(M)
-    Mz = _fz(M)
+    Mz = integer_matrix(M)
     if Mz.rank() == 0:  # M = 0: nothing to propose
         return None
     C, R, J, r, sweeps = reduced_basis(M, Mz, g)
@@ -91,19 +158,19 @@ def reduced_split(M, g: int, timings=None):
     E = sorted(p.equalities)
     rest = [i for i in range(n) if i not in p.equalities]
     weights = motion = None
-    MzJ = _sub(Mz, range(n), J)  # rank r: same kernel of M^T as M
+    MzJ = submatrix(Mz, range(n), J)  # rank r: same kernel of M^T as M
     B = []
     if E:
-        rE = _sub(MzJ, E, range(r)).rank()
+        rE = submatrix(MzJ, E, range(r)).rank()
         B = sorted(E[k] for k in _piv(Cn[E].T, rE))
-        if _sub(MzJ, B, range(r)).rank() != rE:
+        if submatrix(MzJ, B, range(r)).rank() != rE:
             Bk, _ = linalg.pivot_basis([[int(MzJ[i, j]) for j in range(r)] for i in E], r)
             B = [E[k] for k in Bk]
         JJ = sorted(_piv(Cn[B], rE))
-        blk = _sub(MzJ, B, JJ)
+        blk = submatrix(MzJ, B, JJ)
         if blk.rank() != rE:
             _, JJ = linalg.pivot_basis([[int(MzJ[i, j]) for j in range(r)] for i in B], r)
-            blk = _sub(MzJ, B, JJ)
+            blk = submatrix(MzJ, B, JJ)
         others = [i for i in E if i not in B]
         if not others:
             return None
@@ -112,8 +179,8 @@ def reduced_split(M, g: int, timings=None):
         if min(yq) <= 0:
             return None
         lo = flint.fmpq_mat(len(others), 1, yq)
-        rhs = -(flint.fmpq_mat(_sub(MzJ, others, JJ)).transpose() * lo)
-        lB = flint.fmpq_mat(blk).transpose().solve(rhs)
+        rhs = -(flint.fmpq_mat(submatrix(MzJ, others, JJ)).transpose() * lo)
+        lB = solve_columns(blk.transpose(), rhs)
         if not all(lB[k, 0] > 0 for k in range(len(B))):
             return None
         lam = dict(zip(others, yq))
@@ -130,13 +197,13 @@ def reduced_split(M, g: int, timings=None):
             Cr = Cr - (Cr @ Q) @ Q.T
         Bp = sorted(rest[a] for a in _piv(Cr.T, k)) if k else []
         rows = B + Bp
-        sq = _sub(MzJ, rows, range(r))
+        sq = submatrix(MzJ, rows, range(r))
         if sq.rank() != r:
             return None
         vs = v / np.max(np.abs(v[rest]))
         rhs = flint.fmpq_mat(r, 1, [0] * len(B) + [flint.fmpq(*Fraction(float(vs[i])).as_integer_ratio()) for i in Bp])
         # C_i u = M_iJ w_J for u = M_RJ w_J: [M_B; M_B'] w_J = (C u) on those rows, 0 on B.
-        wJ = flint.fmpq_mat(sq).solve(rhs)
+        wJ = solve_columns(sq, rhs)
         w = [Fraction(0)] * g
         for a, j in enumerate(J):
             w[j] = Fraction(int(wJ[a, 0].p), int(wJ[a, 0].q))

@@ -2,47 +2,12 @@
 
 from __future__ import annotations
 
-import random
 from fractions import Fraction as F
 
 import pytest
 
+from benchmarks.systems import near_degenerate as near_degenerate_form_closed  # one generator (issue 15)
 from symclosure.core import cone
-from symclosure.exact.linalg import kernel, rank
-
-
-def near_degenerate_form_closed(g: int, n: int, eps: F, seed: int, strict: bool = False) -> list[list[F]]:
-    """Form-closed by construction, with margin ``eps`` (issue 18).
-
-    Rows ``h_i + eps s_i w*``: the h_i positively span the hyperplane w*^perp
-    (``lambda^T h = 0``, lambda > 0), ``lambda^T s = 0``, so ``lambda^T M = 0``
-    with lambda > 0 and rank M = g (checked): every row is an implicit equality.
-    With ``strict``, ``s_i = 1`` instead: ``M w* = eps |w*|^2 > 0``, not form-closed.
-    Then a unimodular change of columns, shuffled and positively scaled rows.
-    """
-    rng = random.Random(seed)
-    wstar = [rng.randint(1, 5) * rng.choice((-1, 1)) for _ in range(g)]
-    Z = kernel([wstar], g)
-    lam = [rng.randint(1, 9) for _ in range(n)]
-    C = [[F(rng.randint(-9, 9)) for _ in range(g - 1)] for _ in range(n - 1)]
-    C.append([-sum(l * c[k] for l, c in zip(lam, C)) / lam[-1] for k in range(g - 1)])
-    s = [F(rng.randint(-9, 9)) for _ in range(n - 1)]
-    s.append(-sum(l * x for l, x in zip(lam, s)) / lam[-1])
-    if strict:
-        s = [F(1)] * n
-    rows = [[sum(c[k] * Z[k][j] for k in range(g - 1)) + eps * si * wstar[j] for j in range(g)]
-            for c, si in zip(C, s)]
-    T = [[int(i == j) for j in range(g)] for i in range(g)]  # unimodular: elementary column operations
-    for _ in range(4 * g):
-        a, b = rng.sample(range(g), 2)
-        k = rng.choice((-2, -1, 1, 2))
-        for row in T:
-            row[b] += k * row[a]
-    scale = [rng.randint(1, 5) for _ in rows]
-    rows = [[si * sum(r[k] * T[k][j] for k in range(g)) for j in range(g)] for r, si in zip(rows, scale)]
-    rng.shuffle(rows)
-    assert rank(rows, g) == g
-    return rows
 
 
 @pytest.mark.parametrize("digits", [9, 14, 15])

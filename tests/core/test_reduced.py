@@ -11,7 +11,7 @@ from symclosure.core import cone
 from symclosure.core.rational import EXACT_LP
 from symclosure.core.reduced import reduced_split
 from symclosure.exact.linalg import integer_rows
-from tests.core.test_cone import near_degenerate_form_closed
+from benchmarks.systems import near_degenerate as near_degenerate_form_closed
 
 
 @pytest.mark.parametrize("digits", [12, 15])
