@@ -7,9 +7,10 @@
 * :mod:`symclosure.sweep.driver` — :func:`sweep`, which returns a pandas DataFrame;
 * :mod:`symclosure.sweep.picture` — the 1-D strip and the 2-D verdict map.
 
-The package is itself callable, so ``symclosure.sweep(model, grid)`` is
-:func:`symclosure.sweep.driver.sweep` whether or not this package was imported
-first (docs/sweeps.rst).
+The package is itself callable: ``symclosure.sweep(model, grid)`` calls
+:func:`symclosure.sweep.driver.sweep`, and ``symclosure.sweep`` stays this package
+however it was reached first (``import symclosure.sweep`` or the facade), so
+``symclosure.sweep.grid`` and the call both work (docs/sweeps.rst).
 """
 
 from __future__ import annotations
@@ -17,17 +18,20 @@ from __future__ import annotations
 import sys
 import types
 
-from symclosure.sweep.driver import plan, sweep
+from symclosure.sweep import driver
+from symclosure.sweep.driver import plan, run_plan
 from symclosure.sweep.grid import Axis, Grid, parse_vary
 
-__all__ = ["Axis", "Grid", "parse_vary", "plan", "sweep"]
+__all__ = ["Axis", "Grid", "parse_vary", "plan", "run_plan", "sweep"]
 
 
 class _CallablePackage(types.ModuleType):
-    """``symclosure.sweep(...)`` calls :func:`sweep` (the package and the function share the name)."""
+    """``symclosure.sweep(...)`` calls :func:`symclosure.sweep.driver.sweep` (package and function share the name)."""
 
     def __call__(self, *args, **kwargs):
-        return sweep(*args, **kwargs)
+        return driver.sweep(*args, **kwargs)
 
 
 sys.modules[__name__].__class__ = _CallablePackage
+#: this package, callable (what ``symclosure.sweep`` resolves to through the facade)
+sweep = sys.modules[__name__]
