@@ -392,6 +392,8 @@ def _decide(evaluate, v) -> tuple[str, str]:
         A = evaluate(v)
     except ZeroDivisionError:
         return UNDEFINED, "an entry of M divides by zero"
+    except UnsupportedEntryError as exc:
+        return CANNOT_DECIDE, str(exc)
     except InputError as exc:
         return INFEASIBLE, str(exc)
     try:
@@ -403,11 +405,15 @@ def _decide(evaluate, v) -> tuple[str, str]:
     return result.verdict.value, ""
 
 
-def parse_range(text: str, where: str = "--vary") -> tuple[str, Fraction, Fraction]:
-    """``NAME=A..B`` with exact rational bounds A < B.
+def parse_range(text: str, where: str = "--vary") -> tuple[str, Fraction, Fraction, bool]:
+    """``NAME=A..B`` with exact rational bounds A < B: (name, A, B, tan_half).
+
+    For an angle the bounds are half-angle tangents, ``NAME=tan_half:A..tan_half:B``.
 
     >>> parse_range("x_1=-1/2..3")
-    ('x_1', Fraction(-1, 2), Fraction(3, 1))
+    ('x_1', Fraction(-1, 2), Fraction(3, 1), False)
+    >>> parse_range("theta=tan_half:0..tan_half:1")
+    ('theta', Fraction(0, 1), Fraction(1, 1), True)
     >>> parse_range("x_1=1..1")
     Traceback (most recent call last):
       ...
@@ -417,14 +423,19 @@ def parse_range(text: str, where: str = "--vary") -> tuple[str, Fraction, Fracti
 
     name, eq, span = text.partition("=")
     lo, dots, hi = span.partition("..")
-    name = name.strip()
+    name, lo, hi = name.strip(), lo.strip(), hi.strip()
     if not eq or not dots or not name.isidentifier():
         raise InputError(f"{where} {text}: expected NAME=A..B, e.g. x_1=-1/2..1")
-    a = parse_exact(lo.strip(), f"{where} {name}: lower bound")
-    b = parse_exact(hi.strip(), f"{where} {name}: upper bound")
+    half = [b.startswith("tan_half:") for b in (lo, hi)]
+    if half[0] != half[1]:
+        raise InputError(f"{where} {text}: give both bounds as tan_half:VALUE, or neither")
+    if half[0]:
+        lo, hi = lo[len("tan_half:"):], hi[len("tan_half:"):]
+    a = parse_exact(lo, f"{where} {name}: lower bound")
+    b = parse_exact(hi, f"{where} {name}: upper bound")
     if not a < b:
         raise InputError(f"{where} {text}: the range is empty or reversed; expected NAME=A..B with A < B")
-    return name, a, b
+    return name, a, b, half[0]
 
 
 def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None) -> Boundaries:
@@ -501,12 +512,21 @@ def _merge(items) -> list[Piece]:
 # -- models -----------------------------------------------------------------------------------------
 
 
-def model_matrix_in(model, name: str, at=None):
-    """(M as a sympy Matrix in the coordinate ``name``, that symbol, the configuration, evaluate) for a model.
+class _HalfTangent:
+    """An angle known by its half-tangent t (a symbol or a number): cos and sin rational in t, as the evaluator takes them."""
+
+    def __init__(self, t):
+        self.cs = ((1 - t**2) / (1 + t**2), 2 * t / (1 + t**2))
+
+
+def model_matrix_in(model, name: str, at=None, *, tan_half: bool = False):
+    """(M as a sympy Matrix in the coordinate ``name``, its symbol, the name to show, evaluate) for a model.
 
     The other coordinates take their values from the model's configuration, updated by
-    ``at`` (``NAME=VALUE`` texts, as ``--at``). Angles and four-bar fingers are refused
-    (their loops are solved numerically per configuration, not as functions of x).
+    ``at`` (``NAME=VALUE`` texts, as ``--at``). An angle is varied through its half-tangent
+    :math:`t = \tan(x/2)` (``tan_half=True``; cos and sin are rational in t), shown as
+    ``tan(NAME/2)``. Four-bar fingers (loops solved per configuration) and design
+    parameters are refused.
     """
     from symclosure.model.modelfile import Model, load, parse_assignments
 
@@ -517,42 +537,54 @@ def model_matrix_in(model, name: str, at=None):
     params = getattr(model, "parameters", {}) or {}
     if name in params:
         raise UnsupportedEntryError(
-            f"{name} is a design parameter: exact boundaries over a parameter need the model derived with the "
+            f"--vary {name}: a design parameter; exact boundaries over a parameter need the model derived with the "
             "parameter symbolic, which the model reader does not do yet; vary a configuration coordinate, or sweep it")
     if name not in names:
         raise InputError(f"--vary {name}: not a coordinate of the model; expected one of {', '.join(names)}")
     x = gm.symbol(name)
-    if x in gm.angles:
-        raise UnsupportedEntryError(
-            f"--vary {name}: {name} is an angle; exact boundaries are computed over lengths and positions only "
-            "(M is rational in those), not yet over angles")
+    angle = x in gm.angles
+    if angle and not tan_half:
+        raise InputError(f"--vary {name}: {name} is an angle; give its range as half-angle tangents, "
+                         f"{name}=tan_half:A..tan_half:B (M is rational in tan({name}/2))")
+    if tan_half and not angle:
+        raise InputError(f"--vary {name}: tan_half: bounds are for angles; {name} is a length or position")
     if gm.solver is not None:
         raise UnsupportedEntryError(f"--vary {name}: the model has four-bar fingers whose loops are solved per "
                                     "configuration; exact boundaries do not follow them yet")
     config = model.configuration_with(parse_assignments(at or [], "--at"))
+    cfg = dict(config)
+    cfg[name] = "tan_half:0" if angle else 0
+    vals = gm.values(cfg)
+    t = sympy.Symbol(f"tan_half_{name}", real=True) if angle else x
+    vals[x] = _HalfTangent(t) if angle else x
+    M = gm.evaluator.exact(vals)
+    checked = gm.check_evaluator is not None or bool(gm.closures)
 
     def evaluate(v):
         cfg = dict(config)
-        cfg[name] = v
-        return gm.at(cfg)
+        if not angle:
+            cfg[name] = v
+            return gm.at(cfg)
+        if isinstance(v, sympy.Rational):
+            cfg[name] = f"tan_half:{v}"
+            return gm.at(cfg)
+        if checked:
+            raise UnsupportedEntryError(f"the model's contact or loop checks need a rational half-tangent of {name}")
+        return M.xreplace({t: v})  # the same M, no check depends on the angle
 
-    cfg = dict(config)
-    cfg[name] = 0
-    vals = gm.values(cfg)
-    vals[x] = x
-    M = gm.evaluator.exact(vals)
-    return M, x, config, evaluate
+    return M, t, (f"tan({name}/2)" if angle else name), evaluate
 
 
-def model_boundaries(model, name: str, low, high, at=None) -> Boundaries:
+def model_boundaries(model, name: str, low, high, at=None, *, tan_half: bool = False) -> Boundaries:
     """:func:`matrix_boundaries` of a model's M over the configuration coordinate ``name`` in [low, high].
 
     Every interval is certified at a rational point through the model itself
     (contacts checked, loops closed); a point where the model refuses the
-    configuration is reported ``infeasible`` with its reason.
+    configuration is reported ``infeasible`` with its reason. For an angle,
+    ``tan_half=True`` and [low, high] bounds its half-angle tangent.
     """
-    M, x, _config, evaluate = model_matrix_in(model, name, at)
-    return matrix_boundaries(M, x, low, high, name=name, evaluate=evaluate)
+    M, t, shown, evaluate = model_matrix_in(model, name, at, tan_half=tan_half)
+    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate)
 
 
 def boundary_curves(M, x, y) -> tuple[sympy.Poly, ...]:

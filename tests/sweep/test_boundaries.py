@@ -199,8 +199,10 @@ def test_model_refusals(tmp_path):
     path.write_text(SQUARE)
     with pytest.raises(InputError, match="--vary q: not a coordinate of the model; expected one of"):
         model_boundaries(str(path), "q", 0, 1)
-    with pytest.raises(UnsupportedEntryError, match="psi_z is an angle"):
+    with pytest.raises(InputError, match="psi_z is an angle; give its range as half-angle tangents"):
         model_boundaries(str(path), "psi_z", 0, 1)
+    with pytest.raises(InputError, match="tan_half: bounds are for angles"):
+        model_boundaries(str(path), "s", 0, 1, tan_half=True)
 
 
 def test_refusals_in_one_line():
@@ -214,7 +216,9 @@ def test_refusals_in_one_line():
                        ("s=0..1e-3.5", "upper bound"), ("=0..1", "expected NAME=A..B")):
         with pytest.raises(InputError, match=says):
             parse_range(text)
-    assert parse_range("s = -1/2 .. 0.25") == ("s", F(-1, 2), F(1, 4))
+    assert parse_range("s = -1/2 .. 0.25") == ("s", F(-1, 2), F(1, 4), False)
+    with pytest.raises(InputError, match="both bounds"):
+        parse_range("t=tan_half:0..1")
 
 
 def test_boundary_curves_in_two_dimensions():
@@ -257,3 +261,22 @@ def test_command_line_bad_input_is_one_line_and_status_2(tmp_path, capsys, vary,
     assert main(["boundaries", str(path), "--vary", vary]) == 2
     err = capsys.readouterr().err
     assert says in err and err.count("\n") == 1
+
+
+def test_an_angle_through_its_half_tangent():
+    # Fig. 4 (revolute fingers): M is rational in t = tan(theta_1_1 / 2). Independent check: certify the
+    # model itself (symclosure certify MODEL --at theta_1_1=tan_half:q) at points the study did not use.
+    from pathlib import Path
+
+    from symclosure.model.modelfile import load
+
+    model = load(str(Path(__file__).parents[2] / "derivations" / "fig4.toml"))
+    b = model_boundaries(model, "theta_1_1", -1, 1, tan_half=True)
+    assert b.name == "tan(theta_1_1/2)" and b.lines()[0].startswith(b.pieces[0].verdict + " for tan(theta_1_1/2) in [-1")
+    cfg = model.configuration_with({})
+    for q in ("-9/10", "-1/3", "1/5", "1/4", "3/10", "2/3", "1"):
+        q = sympy.Rational(q)
+        piece = next(p for p in b.pieces if (p.low < q or (p.low_closed and p.low == q))
+                     and (q < p.high or (p.high_closed and p.high == q)))
+        M = model.matrix.at({**cfg, "theta_1_1": f"tan_half:{q}"})
+        assert certify(M).verdict.value == piece.verdict
