@@ -91,8 +91,12 @@ def _rational(node):
 
 
 def _digits(q: Fraction) -> int:
-    return max(len(str(abs(q.numerator))) if q.numerator.bit_length() < 3300 else q.numerator.bit_length() // 3,
-               q.denominator.bit_length() * 3 // 10)
+    """The digits of the longer of the numerator and denominator of ``q``: exact below 14,000 bits
+    (4,214 digits, under Python's int/str limit of 4,300), beyond that an overestimate (bits // 3)."""
+    def count(n: int) -> int:
+        return len(str(n)) if n.bit_length() < 14_000 else n.bit_length() // 3
+
+    return max(count(abs(q.numerator)), count(q.denominator))
 
 
 def _log10(x) -> float:
@@ -173,7 +177,7 @@ def parse(text, names: dict, what: str, functions: dict | None = None) -> sympy.
     if not isinstance(e, sympy.Expr):
         raise _Refused(f"{what}: {echo(text)} is not a number or expression")
     for atom in e.atoms(sympy.Rational):
-        if max(int(atom.p).bit_length(), int(atom.q).bit_length()) > 3.32 * MAX_DIGITS:
+        if _digits(Fraction(int(atom.p), int(atom.q))) > MAX_DIGITS:
             raise _Refused(f"{what}: {echo(text)} makes a number of more than MAX_DIGITS = {MAX_DIGITS} digits")
     if e.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan) or e.has(sympy.Float):
         raise _Refused(f"{what}: {echo(text)} is not a finite number" if not e.has(sympy.Float)
