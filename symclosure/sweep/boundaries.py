@@ -438,7 +438,8 @@ def parse_range(text: str, where: str = "--vary") -> tuple[str, Fraction, Fracti
     return name, a, b, half[0]
 
 
-def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None) -> Boundaries:
+def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None,
+                      at_roots: bool = True) -> Boundaries:
     """The certified verdict of M(x) for every x in [low, high] (see the module docstring).
 
     Parameters
@@ -453,6 +454,12 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
         sympy number) that is certified; by default M with x replaced by v. A model
         passes its own (contacts and loop closures checked); InputError from it marks
         the point infeasible.
+    at_roots : bool
+        Whether M itself is the matrix at every x (no model check depends on x). Then,
+        where ``evaluate`` cannot be certified at an irrational root r of p, M(r) is
+        rebuilt in Q(r): each entry reduced modulo p (so an entry that
+        vanishes at r is exactly 0), then r written by radicals (degree up to 4, when
+        sympy's radical root is real and is proved to lie in r's isolating interval).
     """
     from symclosure.exact.parse import parse_exact
 
@@ -481,6 +488,12 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
             full.append([expr, expr, True, True, UNDEFINED, (), "a denominator of M vanishes"])
         else:
             v, why = _decide(evaluate, expr)
+            if v == CANNOT_DECIDE and at_roots and isinstance(pt, _Root):
+                reduced = _reduced_at(M, x, pt)
+                if reduced is not None:
+                    v2, why2 = _decide(lambda _v: reduced, expr)
+                    if v2 != CANNOT_DECIDE:
+                        v, why = v2, ""
             full.append([expr, expr, True, True, v, (expr,), why])
         if k + 1 < len(points):
             q = _between(pt, points[k + 1])
@@ -490,6 +503,53 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
             nxt = points[k + 1].expr if isinstance(points[k + 1], _Root) else points[k + 1]
             full.append([expr, nxt, False, False, v, (q,), why])
     return Boundaries(name, low, high, tuple(_merge(full)), tuple(factors))
+
+
+def _radical(r: _Root):
+    """r by radicals, proved: a real radical root of p (degree <= 4) whose Arb enclosure lies in (a, b)."""
+    from symclosure.exact import interval
+    from symclosure.exact.sign import is_zero
+
+    if r.rational or r.p.degree() > 4:
+        return None
+    if r.p.degree() <= 2:
+        return r.expr  # sympy's real_roots gives quadratics by radicals
+    x = r.p.gen
+    for c in sympy.roots(r.p, x, cubics=True, quartics=True):
+        if c.has(sympy.I):
+            continue
+        try:
+            ball = interval.enclose(c, 256)
+            inside = bool(ball > _arb_q(r.a)) and bool(ball < _arb_q(r.b))
+            if inside and is_zero(r.p.as_expr().xreplace({x: c})):
+                return c
+        except (SymclosureError, ValueError, TypeError):
+            continue
+    return None
+
+
+def _arb_q(q):
+    """An exact Arb ball of a sympy rational."""
+    import flint
+
+    return flint.arb(flint.fmpq(int(q.p), int(q.q)))
+
+
+def _reduced_at(M, x, r: _Root):
+    """M at the irrational root r of p, each entry reduced modulo p first, r by radicals; None if not possible."""
+    c = _radical(r)
+    if c is None:
+        return None
+    out = []
+    for e in M:
+        num, den = sympy.fraction(sympy.cancel(sympy.together(e)))
+        n_r = sympy.Poly(num, x, domain="QQ").rem(r.p)
+        d_r = sympy.Poly(den, x, domain="QQ").rem(r.p)
+        if d_r.is_zero:
+            return None
+        out.append(sympy.expand(n_r.as_expr().xreplace({x: c})) / sympy.expand(d_r.as_expr().xreplace({x: c}))
+                   if not n_r.is_zero else sympy.Integer(0))
+    return sympy.Matrix(M.shape[0], M.shape[1], out)
 
 
 def _sorted(roots: list[_Root]) -> list[_Root]:
@@ -572,6 +632,7 @@ def model_matrix_in(model, name: str, at=None, *, tan_half: bool = False):
             raise UnsupportedEntryError(f"the model's contact or loop checks need a rational half-tangent of {name}")
         return M.xreplace({t: v})  # the same M, no check depends on the angle
 
+    evaluate.checked = checked  # whether the model checks contacts or loops at each configuration
     return M, t, (f"tan({name}/2)" if angle else name), evaluate
 
 
@@ -584,7 +645,7 @@ def model_boundaries(model, name: str, low, high, at=None, *, tan_half: bool = F
     ``tan_half=True`` and [low, high] bounds its half-angle tangent.
     """
     M, t, shown, evaluate = model_matrix_in(model, name, at, tan_half=tan_half)
-    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate)
+    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate, at_roots=not evaluate.checked)
 
 
 def boundary_curves(M, x, y) -> tuple[sympy.Poly, ...]:

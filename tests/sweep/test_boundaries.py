@@ -170,11 +170,19 @@ def test_a_boundary_at_an_end_of_the_range():
     assert b.lines() == ["not-form-closed for s in [-1/3, 0)", "undetermined for s = 0"]
 
 
-def test_a_root_that_cannot_be_certified_is_said_so():
-    # x^3 - x - 1 has one real root (about 1.3247), a CRootOf: the algebraic path cannot enclose it.
+def test_a_cubic_root_is_certified_in_its_number_field():
+    # s^3 - s - 1 has one real root r (about 1.3247). At r the torque entry is exactly 0 once reduced
+    # modulo the polynomial (the undetermined case of _four_contacts); r is written by radicals (Cardano).
     b = matrix_boundaries(_four_contacts(s**3 - s - 1), s, 0, 2)
+    assert [p.verdict for p in b.pieces] == ["not-form-closed", "undetermined", "form-closed"]
+    assert b.lines()[1] == "undetermined for s = CRootOf(x**3 - x - 1, 0)"
+
+
+def test_a_root_that_cannot_be_certified_is_said_so():
+    # s^5 - s - 1 is irreducible and not solvable by radicals: its real root (about 1.1673) is left undecided.
+    b = matrix_boundaries(_four_contacts(s**5 - s - 1), s, 0, 2)
     assert [p.verdict for p in b.pieces] == ["not-form-closed", "cannot decide", "form-closed"]
-    assert "CRootOf(x**3 - x - 1, 0)" in b.lines()[1] and "could not be certified" in b.pieces[1].why
+    assert "could not be certified" in b.pieces[1].why and "\n" not in b.lines()[1]
 
 
 def test_constant_matrix_is_one_piece():
