@@ -130,6 +130,15 @@ def _fraction(v) -> Fraction:
     return Fraction(int(v.p), int(v.q))
 
 
+def _value_text(v) -> str:
+    """A configuration value as the user can read it (an angle by its value, or its half-angle tangent)."""
+    if isinstance(v, Angle):
+        return f"tan_half:{v.tan_half}"
+    if hasattr(v, "cs"):  # a solved angle: its cosine and sine
+        return f"(cos, sin) = ({v.cs[0]}, {v.cs[1]})"
+    return "?" if v is None else sympy.sstr(getattr(v, "expr", v))
+
+
 class CompiledMatrix:
     """A symbolic matrix compiled into exact evaluators (see the module docstring).
 
@@ -142,9 +151,11 @@ class CompiledMatrix:
         The other configuration symbols.
     """
 
-    def __init__(self, matrix, angles=(), others=()):
+    def __init__(self, matrix, angles=(), others=(), rows=None, columns=None):
         matrix = sympy.Matrix(matrix)
         self.shape = matrix.shape
+        self.rows, self.columns = rows, columns  # optional names, for the entry named in a singular configuration
+        self._entries = list(matrix)
         self.angles = tuple(angles)
         self.others = tuple(others)
         rep = {}
@@ -181,6 +192,7 @@ class CompiledMatrix:
             entries = [_code(e, names) for e in reduced]
         except _NotCompilable as exc:
             raise InputError(f"model: cannot compile the entry {exc} exactly") from None
+        self._flat, self._names, self._args = flat, dict(names), args
         rows, cols = self.shape
         body = ", ".join("(" + "".join(entries[r * cols + c] + ", " for c in range(cols)) + ")" for r in range(rows))
         lines.append(f"    return ({body}{',' if rows == 1 else ''})")
@@ -237,6 +249,45 @@ class CompiledMatrix:
             out.append(_fraction(values[x]))
         return out
 
+    def _entry_name(self, k: int) -> str:
+        i, j = divmod(k, self.shape[1])
+        text = f"entry [{i}][{j}]"
+        names = [n[x] for n, x in ((self.rows, i), (self.columns, j)) if n is not None and x < len(n)]
+        return text + (f" ({', '.join(map(str, names))})" if names else "")
+
+    def _singular(self, values, rational: bool, what: str = "divides by zero") -> InputError:
+        """The error of a singular configuration: the first entry that divides by zero, and the coordinates it uses.
+
+        Run only on the error path: each entry is evaluated on its own (no shared subexpressions).
+        """
+        ns = _RATIONAL_NS if rational else _SYMBOLIC_NS
+        try:
+            args = self._arguments(values, rational=rational)
+        except (_Irrational, ZeroDivisionError):
+            args = None
+        found = None
+        for k, e in enumerate(self._flat if args is not None else ()):
+            fn = eval(f"lambda {', '.join(self._args)}: {_code(e, self._names)}", dict(ns))  # our own generated code
+            try:
+                v = fn(*args)
+            except ZeroDivisionError:
+                found = k
+                break
+            except _Irrational:
+                continue
+            if not rational and sympy.sympify(v).has(sympy.zoo, sympy.nan, sympy.oo):
+                found = k
+                break
+        if found is None:
+            return InputError(f"configuration: singular, an entry of the matrix {what} there")
+        entry = self._entries[found]
+        used = sorted(entry.free_symbols, key=str)
+        coords = ", ".join(f"{x} = {_value_text(values.get(x))}" for x in used)
+        text = sympy.sstr(entry)
+        text = text if len(text) <= 120 else text[:120] + "..."
+        return InputError(f"configuration: singular, {self._entry_name(found)} of the matrix, {text}, {what} at "
+                          f"{coords or 'this configuration'}")
+
     def rational(self, values) -> tuple[tuple[Fraction, ...], ...] | None:
         """The matrix as rows of Fractions, or None if the configuration makes it irrational.
 
@@ -248,7 +299,7 @@ class CompiledMatrix:
         except _Irrational:
             return None
         except ZeroDivisionError:
-            raise InputError("configuration: singular, an entry of the matrix divides by zero there") from None
+            raise self._singular(values, rational=True) from None
 
     def exact(self, values) -> sympy.Matrix:
         """The matrix as a sympy Matrix of exact numbers (rational or not)."""
@@ -258,9 +309,9 @@ class CompiledMatrix:
         try:
             out = self._symbolic(*self._arguments(values, rational=False))
         except ZeroDivisionError:
-            raise InputError("configuration: singular, an entry of the matrix divides by zero there") from None
+            raise self._singular(values, rational=False) from None
         M = sympy.Matrix([list(r) for r in out]) if out else sympy.zeros(*self.shape)
         for v in M:
             if v.has(sympy.zoo, sympy.nan, sympy.oo):
-                raise InputError("configuration: singular, an entry of the matrix is infinite there")
+                raise self._singular(values, rational=False, what="is infinite or undefined")
         return M.applyfunc(_exact_simplify)

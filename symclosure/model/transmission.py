@@ -50,6 +50,7 @@ from symclosure.model.quantities import exact_expr
 
 __all__ = [
     "LINK_KINDS",
+    "UNIDIRECTIONAL_KINDS",
     "FingerDrive",
     "HandClass",
     "Link",
@@ -57,6 +58,7 @@ __all__ = [
     "Transmission",
     "Unidirectional",
     "hand_class",
+    "is_unidirectional_kind",
     "lock_rows",
     "transmission_graph",
     "unidirectional_matrix",
@@ -65,6 +67,17 @@ __all__ = [
 
 #: Kinds of single transmission edges (all carry a ratio but "compliant").
 LINK_KINDS = ("ratio", "gear", "worm", "lead_screw", "pulley", "tendon", "rack", "differential", "compliant")
+#: Kinds of unidirectional mechanism (§III.B.2: anti-return, Fig. 5, or non-backdrivable, Fig. 6); each gives one
+#: row of K (eq. 26) whatever its kind, which only names it. Compared ignoring case, ``_`` and repeated spaces.
+UNIDIRECTIONAL_KINDS = (
+    "unidirectional", "unidirectional actuator", "non-backdrivable", "anti-return", "self-locking",
+    # non-backdrivable (Fig. 6)
+    "wheel and worm drive", "worm drive", "worm", "rack and worm drive", "lead screw and nut", "lead screw",
+    "triangular wedge", "brake", "self-locking gear",
+    # anti-return (Fig. 5)
+    "ratchet", "pawl and ratchet", "freewheel", "one-way clutch", "one-way bearing", "sprag clutch", "roller clutch",
+    "wrap spring", "bracing", "sliding gear", "anti-return valve", "non-return valve", "check valve",
+)
 _CONTROLS = ("free", "locked")
 
 
@@ -191,6 +204,21 @@ class Transmission:
     def __post_init__(self):
         for name in ("members", "links", "drives", "unidirectional"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
+        for i, u in enumerate(self.unidirectional):
+            if not is_unidirectional_kind(u.kind):
+                raise InputError(f"transmission.unidirectional[{i}] ({u.name}): kind {u.kind!r} is not a known "
+                                 f"unidirectional mechanism; expected one of {', '.join(UNIDIRECTIONAL_KINDS)}")
+
+
+def is_unidirectional_kind(kind) -> bool:
+    """Whether ``kind`` names a unidirectional mechanism of :data:`UNIDIRECTIONAL_KINDS` (case, ``_`` and spaces aside).
+
+    >>> is_unidirectional_kind("Wheel and worm drive"), is_unidirectional_kind("one_way clutch")
+    (True, False)
+    >>> is_unidirectional_kind("one-way  clutch"), is_unidirectional_kind("banana")
+    (True, False)
+    """
+    return isinstance(kind, str) and " ".join(kind.replace("_", " ").lower().split()) in UNIDIRECTIONAL_KINDS
 
 
 @dataclass(frozen=True)
