@@ -165,3 +165,25 @@ def test_derive_output_must_be_a_tex_file(tmp_path, capsys):
     assert main(["derive", model, "-o", str(tmp_path / "d.tex")]) == 2
     assert "is a directory" in capsys.readouterr().err
     assert not (tmp_path / "x.png").exists()
+
+
+def test_certify_help_names_every_input_kind_and_both_orders(capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["certify", "--help"])
+    assert e.value.code == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert "first order" in text and "order 2" in text and "first-order" not in text
+    assert "constraint-system file" in text and "hand model" in text and "matrix file" in text
+
+
+def test_summaries_print_vectors_as_tuples_not_python_lists(matrices_dir, capsys):
+    for name in ("eq41.json", "eq47.json", "fig3a.json"):
+        assert main(["certify", str(matrices_dir / name)]) == 0
+        out = capsys.readouterr().out
+        assert "[" not in out and "'" not in out, out
+    assert main(["certify", str(matrices_dir / "irrational_eq55.json")]) == 0
+    assert "free line  w = t (0, 0, 1), t real:  psi_z free" in capsys.readouterr().out
+    assert main(["certify", str(matrices_dir / "eq47.json")]) == 0
+    out = capsys.readouterr().out
+    assert "  motion  w = (1, 1, 1)   M w = (0, 0, 0) >= 0" in out
+    assert "free line  w = t (1, 1, 1), t real:  u_x = x_1 = x_2" in out
