@@ -162,7 +162,7 @@ def _parse_xml(text: str, path: str):
     try:
         root = etree.fromstring(text.encode("utf-8"), parser=parser)
     except etree.XMLSyntaxError as exc:
-        raise InputError(f"{path}: not valid XML ({exc}); expected a URDF file") from None
+        raise InputError(f"{path}: not valid XML ({' '.join(str(exc).split())}); expected a URDF file") from None
     tree = root.getroottree()
     if tree.docinfo.doctype or tree.docinfo.internalDTD is not None:
         raise InputError(f"{path}: has a DOCTYPE; a URDF file needs none (entities are not expanded)")
@@ -296,7 +296,7 @@ def _cross_check(text: str, path: str, root, joints: dict, links: dict) -> None:
         robot = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False, build_collision_scene_graph=False,
                                    load_meshes=False, load_collision_meshes=False).robot
     except Exception as exc:  # noqa: BLE001 - a third-party reader: any failure is the file's, named here
-        raise InputError(f"{path}: yourdfpy cannot read it ({type(exc).__name__}: {exc})") from None
+        raise InputError(f"{path}: yourdfpy cannot read it ({type(exc).__name__}: {' '.join(str(exc).split())})") from None
     finally:
         logger.setLevel(level)
     theirs = {j.name: (j.type, j.parent, j.child, j.mimic.joint if j.mimic else None) for j in robot.joints}
@@ -467,7 +467,7 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
     tips = [lk for lk in chain[-1][1] if lk != last_joint.child
             and not _vzero(frames.pose[lk][1] - origins[-1], where)]
     tip_seg = frames.pose[tips[0]][1] - origins[-1] if len(tips) == 1 else None
-    x = next((d / sympy.sqrt(d.dot(d)) for d in segs + ([tip_seg] if tip_seg is not None else [])
+    x = next((d / _norm(d) for d in segs + ([tip_seg] if tip_seg is not None else [])
               if not _vzero(d, where)), None)
     if x is None:
         x = next((a for (jj, _), (_, _, a) in zip(chain, poses) if jj.type == "prismatic"), None)
@@ -511,6 +511,8 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
         if i + 1 < len(chain):
             d = segs[i]
             L = sympy.radsimp(d.dot(x))
+            if L.has(sympy.sin, sympy.cos):  # rpy angles: |R d| = |d|, found by trigsimp
+                L = sympy.trigsimp(_norm(d))
             if not _vzero(d - L * x, jw) or _sign(L, jw) < 0:
                 raise InputError(f"{path}: joint {chain[i + 1][0].name!r}: origin {_vec(origins[i + 1])} is not on "
                                  f"the finger's line from {jj.name!r} (direction {_vec(x)}) at q = 0; expected a "
@@ -567,6 +569,12 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
     if pads:
         out["pads"] = pads
     return out
+
+
+def _norm(d) -> sympy.Expr:
+    """The exact length of a vector; trigsimp finds that a rotation keeps it (rpy angles)."""
+    n2 = d.dot(d)
+    return sympy.sqrt(sympy.trigsimp(n2) if n2.has(sympy.sin, sympy.cos) else n2)
 
 
 def _vec(v) -> str:

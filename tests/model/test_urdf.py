@@ -524,3 +524,19 @@ def test_geometric_grasp_from_urdf_pads_goes_to_order_2(tmp_path, capsys):
     ref = load(ROOT / "derivations" / "fig3d.toml")  # point tips: the same M at first order (eq. 56)
     imported = load(tmp_path / "imported.toml")
     assert imported.matrix.at(imported.configuration) == ref.matrix.at(ref.configuration)
+
+
+@pytest.mark.slow
+def test_three_rpy_angles_are_kept_exactly():
+    """rpy = 0.3 0.7 1.1 is R_z(11/10) R_y(7/10) R_x(3/10), written back as those radians; |R d| = |d| exactly."""
+    data, _ = urdf_to_model(_finger(first='<origin xyz="0.1 0 0" rpy="0.3 0.7 1.1"/>'), "one.urdf", SIDE_ONE)
+    f = data["fingers"][0]
+    assert f["base"]["rotation"] == {"z": "11/10", "y": "7/10", "x": "3/10"}
+    assert f["lengths"] == ["2", "0"]
+
+
+def test_an_approximate_pi_is_not_pi():
+    """rpy = 3.14159265358979 is not pi: the flipped axis is not parallel, and the importer says so."""
+    _refused(_finger('<origin xyz="2 0 0" rpy="3.14159265358979 0 0"/><axis xyz="0 0 -1"/>'),
+             "joint 'b': axis (0, sin(314159265358979/100000000000000), -cos(314159265358979/100000000000000)) "
+             "is not parallel")
