@@ -488,9 +488,12 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
     joints, lengths = [], []
     for i, ((jj, body), (Rj, oj, a)) in enumerate(zip(chain, poses)):
         jw = f"{path}: joint {jj.name!r}"
-        if not jj.name.isidentifier() or jj.name in _POSE_NAMES:
+        from symclosure.exact.parse import ALLOWED_NAMES
+
+        if not jj.name.isidentifier() or jj.name in _POSE_NAMES or jj.name in ALLOWED_NAMES:
             raise InputError(f"{jw}: the name is a coordinate of the model; expected an identifier such as "
-                             "theta_1_1 that is not an object pose coordinate")
+                             "theta_1_1 that is neither an object pose coordinate nor a name of exact expressions "
+                             "(pi, E, sqrt, sin, ...)")
         if jj.type == "prismatic":
             if _vzero(a - x, jw):
                 joints.append({"name": jj.name, "kind": "prismatic", "axis": "x"})

@@ -303,6 +303,8 @@ def _refused(text, match, side=SIDE_ONE, exc=InputError, **kw):
     (_finger(more='<transmission name="t"><actuator name="m"/><joint name="q"/></transmission>'),
      "transmission 't': joint 'q' is not a moving <joint> of the file"),
     (_finger().replace('name="a"', 'name="u_x"'), "joint 'u_x': the name is a coordinate of the model"),
+    (_finger().replace('name="a"', 'name="pi"'), "joint 'pi': the name is a coordinate of the model"),
+    (_finger().replace('name="a"', 'name="joint-1"'), "joint 'joint-1': the name is a coordinate of the model"),
 ])
 def test_bad_urdf_is_refused_in_one_line(text, match):
     _refused(text, match)
@@ -540,3 +542,38 @@ def test_an_approximate_pi_is_not_pi():
     _refused(_finger('<origin xyz="2 0 0" rpy="3.14159265358979 0 0"/><axis xyz="0 0 -1"/>'),
              "joint 'b': axis (0, sin(314159265358979/100000000000000), -cos(314159265358979/100000000000000)) "
              "is not parallel")
+
+
+def test_mutated_urdfs_give_one_line_errors_or_a_model():
+    """Random cuts, insertions and swaps in a valid URDF: an InputError on one line, or a model; nothing else."""
+    import random
+
+    base = _finger(collisions='<collision name="ball"><origin xyz="0.5 0.25 0"/><geometry><sphere radius="0.25"/>'
+                              '</geometry></collision><collision name="slab"><origin xyz="0.75 -0.1 0"/><geometry>'
+                              '<box size="1.5 0.2 0.3"/></geometry></collision>',
+                   more='<transmission name="t"><actuator name="m"><mechanicalReduction>2</mechanicalReduction>'
+                        '</actuator><joint name="a"/><joint name="b"><mechanicalReduction>0.5</mechanicalReduction>'
+                        '</joint></transmission><link name="tip"/><joint name="tj" type="fixed"><parent link="p2"/>'
+                        '<child link="tip"/><origin xyz="1.5 0 0"/></joint>')
+    tokens = ['"', "<", ">", "/", " ", "0", "1", "-", ".", "e", "x", "joint", "link", 'name="a"', 'type="fixed"',
+              'mimic joint="a"', "axis", 'rpy="0 0 1"', "&amp;", "\x00", "\u00e9"]
+    rng = random.Random(14)
+    refused = 0
+    for _ in range(60):
+        s = list(base)
+        for _ in range(rng.randint(1, 4)):
+            i = rng.randrange(len(s))
+            op = rng.random()
+            if op < 0.4:
+                del s[i:i + rng.randint(1, 8)]
+            elif op < 0.8:
+                s[i:i] = list(rng.choice(tokens))
+            else:
+                j = rng.randrange(len(s))
+                s[i], s[j] = s[j], s[i]
+        try:
+            urdf_to_model("".join(s), "f.urdf", SIDE_ONE)
+        except InputError as exc:
+            refused += 1
+            assert "\n" not in str(exc) and str(exc).startswith("f.urdf: "), str(exc)
+    assert refused > 10  # most mutations break the file
