@@ -118,6 +118,8 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text in SVG (searchable, accessible)
     import numpy as np
 
     axes = spec.grid.axes
@@ -136,6 +138,11 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
             sel = (df["status"] == status).to_numpy()
             for k in np.flatnonzero(sel):
                 strip.axvspan(edges[k], edges[k + 1], color=colour, linewidth=0)
+        second = (df["order"].fillna(0) == 2).to_numpy()
+        for k in np.flatnonzero(second):  # order-2 verdicts hatched: order 1 left them undetermined
+            strip.axvspan(edges[k], edges[k + 1], fill=False, hatch="//", edgecolor="black", linewidth=0)
+        if second.any():
+            notes.append("hatched: decided at order 2")
         strip.set_yticks([])
         strip.set_xlabel(axis_label(a, model))
         strip.set_ylabel("verdict", rotation=0, ha="right", va="center")
@@ -151,7 +158,9 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
             notes.append(f"margin at {int(np.isfinite(m).sum())} of {len(m)} points (rational M only)")
         if boundaries and model is not None:
             b, why = _boundaries_1d(spec, model)
-            if b is not None:
+            if b is not None and not b.changes:
+                notes.append("exact boundaries: one verdict over the whole range")
+            elif b is not None:
                 for c in b.changes:
                     v = float(_n(c))
                     for axx in (top, strip):
@@ -176,6 +185,16 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
         norm = BoundaryNorm(np.arange(len(STATUSES) + 1) - 0.5, cmap.N)
         ax.pcolormesh(_edges([float(v) for v in xs]), _edges([float(v) for v in ys]), grid, cmap=cmap, norm=norm,
                       shading="flat")
+        second = (df["order"].fillna(0) == 2).to_numpy()
+        if second.any() and second.sum() <= 5000:  # order-2 verdicts hatched: order 1 left them undetermined
+            from matplotlib.patches import Rectangle
+
+            ex, ey = _edges([float(v) for v in xs]), _edges([float(v) for v in ys])
+            for xv, yv in zip(df[ax_.name][second], df[ay.name][second]):
+                i, j = xi[Fraction(xv)], yi[Fraction(yv)]
+                ax.add_patch(Rectangle((ex[i], ey[j]), ex[i + 1] - ex[i], ey[j + 1] - ey[j], fill=False,
+                                       hatch="//", edgecolor="black", linewidth=0))
+            notes.append("hatched: decided at order 2")
         ax.set_xlabel(axis_label(ax_, model))
         ax.set_ylabel(axis_label(ay, model))
         if boundaries and model is not None:
