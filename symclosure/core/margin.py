@@ -25,9 +25,12 @@ Fraction(-1, 1)
 
 from __future__ import annotations
 
+import os
+import threading
 from dataclasses import dataclass
 from fractions import Fraction
 
+import flint
 import numpy as np
 
 from symclosure.core.certificate import Verdict, format_number
@@ -129,22 +132,44 @@ class _LP:
     cost: Vector
 
 
+def _fmpq(x) -> flint.fmpq:
+    x = Fraction(x)
+    return flint.fmpq(x.numerator, x.denominator)
+
+
 def _dot(a, x) -> Fraction:
     return sum((p * q for p, q in zip(a, x) if p and q), Fraction(0))
 
 
 def _optimal(lp: _LP, x, z) -> bool:
-    """x primal feasible, z dual feasible (A^T z = c, z >= 0 on "le" rows) and c.x = b.z, exactly."""
-    for a, b, eq in zip(lp.rows, lp.rhs, lp.eq):
-        v = _dot(a, x)
+    """x primal feasible, z dual feasible (A^T z = c, z >= 0 on "le" rows) and c.x = b.z, exactly (FLINT)."""
+    m, nv = len(lp.rows), len(lp.cost)
+    A = flint.fmpq_mat(m, nv, [_fmpq(a) for row in lp.rows for a in row])
+    ax = A * flint.fmpq_mat(nv, 1, [_fmpq(v) for v in x])
+    for k, (b, eq) in enumerate(zip(lp.rhs, lp.eq)):
+        v, b = ax[k, 0], _fmpq(b)
         if (v != b) if eq else (v > b):
             return False
     if any(zk < 0 for zk, eq in zip(z, lp.eq) if not eq):
         return False
-    n = len(lp.cost)
-    if any(sum((zk * a[j] for zk, a in zip(z, lp.rows) if zk), Fraction(0)) != lp.cost[j] for j in range(n)):
+    atz = A.transpose() * flint.fmpq_mat(m, 1, [_fmpq(v) for v in z])
+    if any(atz[j, 0] != _fmpq(lp.cost[j]) for j in range(nv)):
         return False
     return _dot(lp.cost, x) == _dot(lp.rhs, z)
+
+
+_SOLVERS = threading.local()  # one HiGHS instance per thread: building one costs more than a small solve
+
+
+def _solver():
+    h, pid = getattr(_SOLVERS, "highs", (None, None))
+    if h is None or pid != os.getpid():  # never one inherited through fork (HiGHS keeps threads)
+        h = highspy._Highs()  # the C++ solver itself: no banner (see symclosure.core.propose)
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("log_to_console", False)
+        h.setOptionValue("presolve", "off")  # these LPs are small: presolve would triple the time
+        _SOLVERS.highs = (h, os.getpid())
+    return h
 
 
 def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
@@ -152,24 +177,18 @@ def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
     if highspy is None:  # pragma: no cover
         return None
     m, nv = scaled.shape
-    h = highspy._Highs()  # the C++ solver itself: no banner (see symclosure.core.propose)
-    h.setOptionValue("output_flag", False)
-    h.setOptionValue("log_to_console", False)
     inf = highspy.kHighsInf
-    model = highspy.HighsLp()
-    model.num_col_, model.num_row_ = nv, m
-    model.col_cost_ = -np.array([float(c) for c in lp.cost])  # HiGHS minimises
-    model.col_lower_, model.col_upper_ = np.full(nv, -inf), np.full(nv, inf)
     rhs = np.array([float(b) for b in lp.rhs])
-    model.row_lower_ = np.where(np.array(lp.eq), rhs, -inf)
-    model.row_upper_ = rhs
-    cols = [np.flatnonzero(scaled[:, j]) for j in range(nv)]
-    model.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    model.a_matrix_.num_col_, model.a_matrix_.num_row_ = nv, m
-    model.a_matrix_.start_ = np.concatenate([[0], np.cumsum([len(r) for r in cols])]).astype(np.int32)
-    model.a_matrix_.index_ = np.concatenate(cols).astype(np.int32) if m else np.zeros(0, np.int32)
-    model.a_matrix_.value_ = np.concatenate([scaled[r, j] for j, r in enumerate(cols)])
-    if h.passModel(model) == highspy.HighsStatus.kError:
+    nz = scaled.T != 0  # column-wise
+    start = np.concatenate([[0], np.cumsum(nz.sum(axis=1))]).astype(np.int32)
+    index = np.nonzero(nz)[1].astype(np.int32)
+    value = scaled.T[nz]
+    h = _solver()
+    h.clearModel()
+    status = h.passModel(nv, m, int(len(value)), 1, 1, 0.0,  # column-wise, minimise
+                         -np.array([float(c) for c in lp.cost]), np.full(nv, -inf), np.full(nv, inf),
+                         np.where(np.array(lp.eq), rhs, -inf), rhs, start, index, value, np.zeros(nv, np.int32))
+    if status == highspy.HighsStatus.kError:
         return None
     h.run()
     if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
@@ -184,14 +203,16 @@ def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
 def _on_basis(lp: _LP, tight: list[int]):
     """The exact vertex and dual of the square system of the tight rows, or None if singular/not optimal."""
     nv = len(lp.cost)
-    A = [list(lp.rows[i]) for i in tight]
-    if linalg.rank(A, nv) < nv:
+    A = flint.fmpq_mat(nv, nv, [_fmpq(a) for i in tight for a in lp.rows[i]])
+    try:
+        x = A.solve(flint.fmpq_mat(nv, 1, [_fmpq(lp.rhs[i]) for i in tight]))
+        zt = A.transpose().solve(flint.fmpq_mat(nv, 1, [_fmpq(c) for c in lp.cost]))
+    except ZeroDivisionError:  # a singular basis
         return None
-    x = linalg.solve(A, [lp.rhs[i] for i in tight])
-    zt = linalg.solve([list(col) for col in zip(*A)], list(lp.cost))
+    x = tuple(Fraction(int(x[k, 0].p), int(x[k, 0].q)) for k in range(nv))
     z = [Fraction(0)] * len(lp.rows)
-    for i, v in zip(tight, zt):
-        z[i] = v
+    for k, i in enumerate(tight):
+        z[i] = Fraction(int(zt[k, 0].p), int(zt[k, 0].q))
     return (x, tuple(z)) if _optimal(lp, x, z) else None
 
 
