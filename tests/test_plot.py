@@ -107,3 +107,128 @@ def test_a_geometric_hand_model_is_drawn_from_its_constraint_functions(tmp_path,
     out = tmp_path / "fig3d.png"
     assert main(["plot", str(ROOT / "derivations" / "fig3d.toml"), "-o", str(out)]) == 0
     assert out.read_bytes().startswith(b"\x89PNG") and f"wrote {out}" in capsys.readouterr().out
+
+
+# -- issue 14, items 6 and 7: the exact verdict is the headline; readable pictures -------------
+@pytest.fixture
+def figures(monkeypatch):
+    """The matplotlib figures drawn (kept open instead of closed after writing)."""
+    import symclosure.plot as plot
+
+    kept = []
+    monkeypatch.setattr(plot.plt, "close", lambda fig: kept.append(fig))
+    yield kept
+    import matplotlib.pyplot as plt
+
+    for fig in kept:
+        plt.figure(fig.number)
+        plt.clf()
+    plt.close("all")
+
+
+def _texts(fig):
+    out = [fig._suptitle.get_text()] if fig._suptitle is not None else []
+    out += [t.get_text() for t in fig.texts]
+    for ax in fig.axes:
+        out += [ax.get_title(), ax.get_xlabel(), ax.get_ylabel()] + [t.get_text() for t in ax.texts]
+        if hasattr(ax, "get_zlabel"):
+            out.append(ax.get_zlabel())
+    for legend in fig.legends:
+        out += [t.get_text() for t in legend.get_texts()]
+    return out
+
+
+ROUNDER = (["x", "y"], ["y + x**2", "-y - 2*x**2"], [0, 0])  # form-closed at order 2; the heuristic says not
+
+
+def test_the_exact_verdict_is_the_headline_and_a_disagreement_is_explained(tmp_path, figures):
+    plot_system(system_from_text(*ROUNDER, name="rounder below"), tmp_path / "r.png")
+    (fig,) = figures
+    assert fig._suptitle.get_text() == "rounder below\nexact verdict: form-closed (order 2)"
+    titles = [ax.get_title() for ax in fig.axes]
+    assert titles[0] == "w0 = (0, 0)\norder 1: undetermined"
+    assert titles[1].startswith("§V heuristic, w0 + 1/5 v:\ndoes not tend to return")
+    assert "(infeasible there: phi_2 < 0)" in titles[1]
+    footer = " ".join(t.get_text() for t in fig.texts)
+    assert "the paper's §V heuristic at step 1/5, not a proof" in footer
+    assert "It disagrees: the §V heuristic says not-form-closed, the exact test form-closed (order 2)" in footer
+    assert "infeasible at second order" in footer
+
+
+def test_agreeing_heuristic_is_not_called_a_disagreement(tmp_path, figures):
+    plot_system(load_system(SECOND / "fig3d.toml"), tmp_path / "a.png")
+    texts = _texts(figures[0])
+    assert texts[0].endswith("exact verdict: form-closed (order 2)")
+    assert not any("disagrees" in t for t in texts)
+
+
+def test_g3_axes_are_motions_with_few_ticks_and_a_section_along_the_free_line(tmp_path, figures):
+    plot_system(load_system(SECOND / "fig3d.toml"), tmp_path / "a.png")
+    fig = figures[0]
+    ax3 = fig.axes[0]
+    assert (ax3.get_xlabel(), ax3.get_ylabel(), ax3.get_zlabel()) == ("$\\dot{u}_{x}$", "$\\dot{x}_{1}$", "$\\dot{x}_{2}$")
+    assert list(ax3.get_xticks()) == [-1, 0, 1] and list(ax3.get_zticks()) == [-1, 0, 1]
+    section = fig.axes[1]  # the 2-D view on the plane orthogonal to the free line u_x = x_1 = x_2
+    assert section.get_title() == "w0, seen along the free line:\nonly 0 is permitted"
+    assert (section.get_xlabel(), section.get_ylabel()) == ("along (-1, 1, 0)", "along (-1, -1, 2)")
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert "free line (exact)" in legend and "back towards w0" in legend
+    sizes = [t.get_fontsize() for ax in fig.axes for t in ax.texts] + [ax.title.get_fontsize() for ax in fig.axes]
+    assert min(sizes) >= 9  # no font below 9 pt: readable at 100 dpi
+
+
+def test_section_basis_is_orthogonal_to_the_line_and_uses_motion_names_on_axes():
+    from symclosure.plot import _direction_label, section_basis
+
+    for v in [(1, 1, 1), (0, 0, 1), (3, -2, 5)]:
+        a, b = section_basis(v)
+        assert sum(x * y for x, y in zip(a, v)) == 0 and sum(x * y for x, y in zip(b, v)) == 0
+        assert sum(x * y for x, y in zip(a, b)) == 0
+    assert _direction_label((0, 1, 0), ["u_x", "u_y", "psi_z"]) == "$\\dot{u}_{y}$"
+    assert _direction_label((1, -1, 0), ["u_x", "u_y", "psi_z"]) == "along (1, -1, 0)"
+
+
+def test_long_row_names_are_numbered_with_a_key(tmp_path, figures):
+    _run([str(ROOT / "derivations" / "fig3c.toml"), "-o", str(tmp_path / "c.png")])
+    fig = figures[0]
+    labels = [t.get_text() for ax in fig.axes for t in ax.texts]
+    assert {"1", "2", "3", "4"} <= set(labels)
+    key = " ".join(t.get_text() for t in fig.texts)
+    assert "Rows: 1 = contact left (jaw1, phalanx 1);" in key and "4 =" in key
+    assert fig._suptitle.get_text().endswith("exact verdict: form-closed (order 1)")
+
+
+def test_a_model_picture_draws_the_hand_and_the_object(tmp_path, figures, capsys):
+    from matplotlib.patches import Polygon as PolygonPatch
+
+    from symclosure.cli import main
+
+    assert main(["plot", str(ROOT / "derivations" / "fig3d.toml"), "-o", str(tmp_path / "d.png")]) == 0
+    fig = figures[0]
+    scene = fig.axes[0]
+    assert scene.get_title().startswith("the grasp at w0")
+    boxes = [p for p in scene.patches if isinstance(p, PolygonPatch)]
+    assert len(boxes) == 1  # the box of size 2 x 2 about (0, 0)
+    xs = sorted({round(float(x), 9) for x, _ in boxes[0].get_xy()})
+    assert xs == [-1.0, 1.0]
+    assert {"left", "right"} <= {t.get_text() for t in scene.texts}
+    assert fig._suptitle.get_text().endswith("exact verdict: form-closed (order 2)")
+
+
+def test_rounded_pads_are_drawn_as_circles(tmp_path, figures):
+    from matplotlib.patches import Circle
+
+    from symclosure.model.modelfile import loads
+    from symclosure.plot import grasp_scene
+
+    text = (ROOT / "derivations" / "fig3d.toml").read_text(encoding="utf-8")
+    text = text.replace('kind = "point", point = [0, 0]', 'kind = "rounded", center = [0, 0], radius = 1')
+    text = text.replace("x_1 = -1\n", "x_1 = -2\n").replace("x_2 = 1\n", "x_2 = 2\n")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots()
+    grasp_scene(loads(text, "rounded.toml"))(ax)
+    circles = [p for p in ax.patches if isinstance(p, Circle)]
+    assert sorted(round(float(c.center[0]), 9) for c in circles) == [-2.0, 2.0]
+    assert all(c.radius == 1 for c in circles)
+    plt.close(fig)
