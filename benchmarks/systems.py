@@ -14,9 +14,10 @@ from fractions import Fraction as F
 
 import flint
 
+from symclosure import Verdict
 from symclosure.exact.linalg import kernel, rank
 
-__all__ = ["disguise", "near_degenerate"]
+__all__ = ["dense_disguise", "disguise", "near_degenerate", "random_system"]
 
 
 def disguise(rows, rng: random.Random):
@@ -81,3 +82,58 @@ def near_degenerate(g: int, n: int, eps: F, seed: int | random.Random, strict: b
     if rank(rows, g) != g:  # a random C of full rank almost surely; the verdict relies on it
         raise ValueError(f"near_degenerate({g}, {n}): rank {rank(rows, g)} < {g}, try another seed")
     return rows
+
+
+def _entry(rng: random.Random, big: bool) -> F:
+    """Small: p/q with q < 10. Large: a 12-digit decimal such as 3.141592653589 (denominator 1e12)."""
+    q = 10**12 if big else rng.randint(1, 9)
+    return F(rng.randint(-9 * q, 9 * q), q)
+
+
+def dense_disguise(M, rng: random.Random, big: bool = False):
+    """Positive row scaling, row permutation, and a dense invertible integer change of coordinates.
+
+    The same systems as ``bench_certify._disguise`` (same random draws), with FLINT's products.
+    """
+    g = len(M[0])
+    while True:  # a random dense integer T is invertible (checked exactly) and well conditioned
+        T = [[F(rng.randint(-3, 3)) for _ in range(g)] for _ in range(g)]
+        if rank(T, g) == g:
+            break
+    Q = flint.fmpq_mat(len(M), g, [_q(x) for r in M for x in r]) * flint.fmpq_mat(g, g, [int(x) for r in T for x in r])
+    out = []
+    for i in range(len(M)):
+        s = F(rng.randint(1, 10**6), rng.randint(1, 10**6)) if big else F(rng.randint(1, 5))
+        out.append([s * _fraction(Q[i, j]) for j in range(g)])
+    rng.shuffle(out)
+    return out
+
+
+def random_system(g: int, n: int, kind: Verdict, rng: random.Random, big: bool = False):
+    """A random disguised g x n system of the given verdict (as ``bench_certify.random_system``, faster).
+
+    Not form-closed: every row positive on a hidden motion. Form-closed: the
+    last row is minus a positive combination of the others (rank g almost surely;
+    the benchmark's verifier run checks the verdict's certificate). Undetermined:
+    form-closed in g - 1 coordinates, plus a row free in the last one.
+
+    >>> rng = random.Random(3)
+    >>> len(random_system(4, 6, Verdict.UNDETERMINED, rng)), rank(random_system(4, 6, Verdict.FORM_CLOSED, rng), 4)
+    (6, 4)
+    """
+    if kind is Verdict.NOT_FORM_CLOSED:  # every row positive on a hidden motion w0
+        w0 = [_entry(rng, big) for _ in range(g)]
+        rows = []
+        while len(rows) < n:
+            r = [_entry(rng, big) for _ in range(g)]
+            s = sum((a * b for a, b in zip(r, w0)), F(0))
+            if s != 0:
+                rows.append(r if s > 0 else [-x for x in r])
+    elif kind is Verdict.FORM_CLOSED:  # the last row is minus a positive combination of the others
+        rows = [[_entry(rng, big) for _ in range(g)] for _ in range(n - 1)]
+        lam = [F(rng.randint(1, 9)) for _ in rows]
+        rows.append([-sum((l * r[j] for l, r in zip(lam, rows)), F(0)) for j in range(g)])
+    else:  # form-closed in g-1 coordinates, and one more row free in the last: a free ray
+        rows = [r + [F(0)] for r in random_system(g - 1, n - 1, Verdict.FORM_CLOSED, rng, big)]
+        rows.append([F(0)] * (g - 1) + [F(1)])
+    return dense_disguise(rows, rng, big)

@@ -45,20 +45,43 @@ def integer_matrix(rows, ncols: int | None = None) -> flint.fmpz_mat:
 
     >>> integer_matrix([[1, 2], [3, 4]]).det()
     -2
+    >>> integer_matrix([[Fraction(1, 2)]])
+    Traceback (most recent call last):
+    ...
+    ValueError: integer_matrix needs integer entries, got Fraction(1, 2)
     """
     rows = list(rows)
-    ncols = len(rows[0]) if ncols is None else ncols
-    return flint.fmpz_mat(len(rows), ncols, [int(x) for r in rows for x in r])
+    if not rows:
+        return flint.fmpz_mat(0, ncols or 0)
+    try:
+        return flint.fmpz_mat(rows)
+    except TypeError:  # not all Python ints (numpy ints, integral Fractions)
+        return flint.fmpz_mat([[_integer(x) for x in r] for r in rows])
 
 
-def submatrix(Mz: flint.fmpz_mat, rows, cols) -> flint.fmpz_mat:
-    """The submatrix of an fmpz_mat on the given rows and columns (in that order).
+def _integer(x) -> int:
+    k = int(x)
+    if k != x:
+        raise ValueError(f"integer_matrix needs integer entries, got {x!r}")
+    return k
 
-    >>> submatrix(integer_matrix([[1, 2], [3, 4]]), [1], [1, 0]).tolist()
+
+def submatrix(M, rows, cols) -> flint.fmpz_mat:
+    """The submatrix on the given rows and columns (in that order) of integer rows (lists) or an fmpz_mat.
+
+    Python lists of ints are indexed directly: faster than an fmpz_mat's entries.
+
+    >>> submatrix([[1, 2], [3, 4]], [1], [1, 0]).tolist()
     [[4, 3]]
+    >>> submatrix(integer_matrix([[1, 2], [3, 4]]), [0, 1], [1]).tolist()
+    [[2], [4]]
     """
     rows, cols = list(rows), list(cols)
-    return flint.fmpz_mat(len(rows), len(cols), [Mz[i, j] for i in rows for j in cols])
+    if not rows or not cols:
+        return flint.fmpz_mat(len(rows), len(cols))
+    if isinstance(M, flint.fmpz_mat):
+        return flint.fmpz_mat(len(rows), len(cols), [M[i, j] for i in rows for j in cols])
+    return flint.fmpz_mat([[M[i][j] for j in cols] for i in rows])
 
 
 def solve_columns(A: flint.fmpz_mat, rhs: flint.fmpq_mat) -> flint.fmpq_mat:

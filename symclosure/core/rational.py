@@ -110,7 +110,7 @@ def _candidates(values: np.ndarray, scale=None) -> list[list[Fraction]]:
     return out
 
 
-def _complete_weights(Mz, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
+def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
     """Weights on E: proposed (rounded, > 0) on E - B, solved exactly on B; None unless all > 0.
 
     Short rationals are tried first, for readable certificates; then the floats'
@@ -124,7 +124,7 @@ def _complete_weights(Mz, B, J, block, others, proposed: np.ndarray, m) -> dict 
     if not cands:  # lambda_B^T M_B = 0 with M_BJ nonsingular forces lambda_B = 0
         return None
     L = flint.fmpq_mat(len(others), len(cands), [fmpq(c[k]) for k in range(len(others)) for c in cands])
-    rhs = -(flint.fmpq_mat(submatrix(Mz, others, J).transpose()) * L)
+    rhs = -(flint.fmpq_mat(submatrix(M, others, J).transpose()) * L)
     X = solve_columns(block.transpose(), rhs)
     for c, vals in enumerate(cands):
         if all(X[k, c] > 0 for k in range(len(B))):
@@ -134,7 +134,7 @@ def _complete_weights(Mz, B, J, block, others, proposed: np.ndarray, m) -> dict 
     return None
 
 
-def _complete_motion(Mz, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
+def _complete_motion(M, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
     """A motion: proposed (rounded) off J, solved exactly on J so that M_E w = 0;
     None unless M_i w > 0 on every row off E. Short rationals are tried first, then the floats' exact values."""
     free = [j for j in range(g) if j not in J]
@@ -146,16 +146,36 @@ def _complete_motion(Mz, B, J, block, rest, proposed: np.ndarray, g: int) -> Vec
         for j, x in zip(free, vals):
             W[j, c] = fmpq(x)
     if J:
-        rhs = -(flint.fmpq_mat(submatrix(Mz, B, free)) * flint.fmpq_mat(len(free), len(cands), [W[j, c] for j in free for c in range(len(cands))])) if free else flint.fmpq_mat(len(B), len(cands))
+        rhs = -(flint.fmpq_mat(submatrix(M, B, free)) * flint.fmpq_mat(len(free), len(cands), [W[j, c] for j in free for c in range(len(cands))])) if free else flint.fmpq_mat(len(B), len(cands))
         X = solve_columns(block, rhs)
         for a, j in enumerate(J):
             for c in range(len(cands)):
                 W[j, c] = X[a, c]
-    MW = flint.fmpq_mat(submatrix(Mz, rest, range(g))) * W
+    MW = flint.fmpq_mat(submatrix(M, rest, range(g))) * W
     for c in range(len(cands)):
         if all(MW[k, c] > 0 for k in range(len(rest))):
             return linalg.primitive([fraction(W[j, c]) for j in range(g)])
     return None
+
+
+_SEEN = 1e-8  # singular values below this fraction of the largest are invisible to a float LP's tolerances
+
+
+def _floats_see_rank(A: np.ndarray, rank: int) -> bool:
+    """True unless M has more directions (its exact rank) than A's floats show clearly.
+
+    Near-degenerate M (margins eps <= 1e-9) has singular values near eps: the
+    float LP then works in a nearly singular space and its proposal fails the
+    exact check after a costly solve (14 s at 200 x 300). A proposal decision
+    only: it never decides a verdict.
+
+    >>> _floats_see_rank(np.array([[1.0, 0], [0, 1e-12]]), 2), _floats_see_rank(np.array([[1.0, 0], [0, 0]]), 1)
+    (False, True)
+    """
+    if rank == 0:
+        return True
+    s = np.linalg.svd(A, compute_uv=False)
+    return int(np.sum(s >= _SEEN * s[0])) >= rank
 
 
 def _exact_from_proposal(M, g: int):
@@ -175,6 +195,9 @@ def _exact_from_proposal(M, g: int):
     c = np.max(np.abs(A), axis=0)
     c[c == 0] = 1
     A /= c[None, :]
+    Mz = integer_matrix(M, g)
+    if not _floats_see_rank(A, Mz.rank()):
+        return None  # near-degenerate: the reduced basis proposes instead (issue 15)
     p = propose_split(A)
     if p is None:
         return None
@@ -182,20 +205,19 @@ def _exact_from_proposal(M, g: int):
     E = sorted(p.equalities)
     rest = [i for i in range(n) if i not in p.equalities]
     B, J = _pivot_block(M, A, E, g)
-    Mz = integer_matrix(M, g)
-    block = submatrix(Mz, B, J)
+    block = submatrix(M, B, J)
 
     weights = None
     if E:
         others = [i for i in E if i not in B]
-        lam = _complete_weights(Mz, B, J, block, others, p.weights, m)
+        lam = _complete_weights(M, B, J, block, others, p.weights, m)
         if lam is None:
             return None
         weights = linalg.primitive([lam.get(i, Fraction(0)) for i in range(n)])
 
     motion = None
     if rest:
-        motion = _complete_motion(Mz, B, J, block, rest, p.motion / c, g)
+        motion = _complete_motion(M, B, J, block, rest, p.motion / c, g)
         if motion is None:
             return None
     return frozenset(E), weights, motion

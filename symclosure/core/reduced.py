@@ -26,7 +26,7 @@ __all__ = ["reduced_basis", "reduced_split"]
 
 _MAXC = 1e3  # maxvol swaps only while C is badly scaled
 _UPDATE = 1e5  # a swap with a pivot above this recomputes C; below it, a rank-one float update
-_PRECS = (128, 256, 512)  # bits of the ball-arithmetic solve for C's floats; exact beyond
+_PREC, _MAXPREC = 128, 1024  # bits of the ball-arithmetic solve for C's floats; exact beyond
 
 
 def _piv(A, r):
@@ -47,33 +47,49 @@ def scaled_floats(M) -> np.ndarray:
     return np.array(out, dtype=float)
 
 
-def _c_floats(Mz, R, J) -> np.ndarray | None:
-    """Floats of ``C = M_J M_RJ^{-1}`` (n x r), close to the exact values; None if M_RJ looks singular.
+def _c_floats(M, R, J) -> np.ndarray | None:
+    """Floats of ``C = M_J M_RJ^{-1}`` (n x r), close to the exact values; None if M_RJ is singular.
 
-    Floats only propose, so C need not be exact: FLINT's ball-arithmetic LU
-    (Arb, ``algorithm="approx"``) at 128 bits, more if ``C_R = I`` is not met to
-    1e-12; an exact solve when 512 bits are not enough. An exact C (huge
-    rationals, 11 s at 200 x 300) was the cost of this step before.
+    Floats only propose, so C need not be exact. ``C_R = I`` exactly; the other
+    rows come from FLINT's ball-arithmetic LU (Arb, ``algorithm="approx"``) at
+    128 bits, with a few rows of R solved too as a test of accuracy: when they
+    miss ``e_k`` by more than 1e-12, the precision grows by what was missed (to
+    1024 bits; an exact solve beyond). An exact C (rationals of thousands of
+    digits: 11 s at 200 x 300) was the cost of this step before.
     """
-    n, r = Mz.nrows(), len(R)
-    A = submatrix(Mz, R, J).transpose()
-    B = submatrix(Mz, range(n), J).transpose()
-    old = flint.ctx.prec
+    n, r = len(M), len(R)
+    inR = set(R)
+    probe = sorted(set(np.linspace(0, r - 1, min(r, 6)).astype(int).tolist()))  # positions k in R
+    rows = [i for i in range(n) if i not in inR] + [R[k] for k in probe]
+    A = submatrix(M, R, J).transpose()
+    B = submatrix(M, rows, J).transpose()
+    C = np.zeros((n, r))
+    C[R, range(r)] = 1.0
+    old, prec = flint.ctx.prec, _PREC
     try:
-        for prec in _PRECS:
+        while prec <= _MAXPREC:
             flint.ctx.prec = prec
             try:
                 X = flint.arb_mat(A).solve(flint.arb_mat(B), algorithm="approx")
             except ZeroDivisionError:  # singular to this precision
+                prec *= 2
                 continue
-            C = np.array([float(x.mid()) for x in X.entries()]).reshape(r, n).T
-            if np.all(np.isfinite(C)) and np.max(np.abs(C[R] - np.eye(r))) <= 1e-12:
+            Xf = np.array([float(x.mid()) for x in X.entries()]).reshape(r, len(rows)).T
+            test = Xf[len(rows) - len(probe) :]
+            want = np.zeros_like(test)
+            want[range(len(probe)), probe] = 1.0
+            miss = np.max(np.abs(test - want)) if np.all(np.isfinite(Xf)) else np.inf
+            if miss <= 1e-12:
+                C[rows[: len(rows) - len(probe)]] = Xf[: len(rows) - len(probe)]
                 return C
+            # about log2(miss / 1e-14) bits were missing: add them, and a margin
+            prec += max(64, int(np.log2(miss / 1e-14)) + 32) if np.isfinite(miss) else prec
+            prec = (prec + 63) // 64 * 64
     finally:
         flint.ctx.prec = old
     if A.rank() != r:
         return None
-    X = A.solve(B)  # fmpq_mat r x n, exact
+    X = A.solve(submatrix(M, range(n), J).transpose())  # fmpq_mat r x n, exact
     return np.array([float(x) for x in X.entries()]).reshape(r, n).T
 
 
@@ -93,12 +109,12 @@ def reduced_basis(M, Mz, g, sweeps=6):
     r = Mz.rank()
     R = sorted(_piv(A.T, r))
     J = sorted(_piv(A[R], r))
-    if submatrix(Mz, R, J).rank() != r:
+    if submatrix(M, R, J).rank() != r:
         R, J = linalg.pivot_basis(M, g)
-    C = _c_floats(Mz, R, J)
+    C = _c_floats(M, R, J)
     if C is None:  # pragma: no cover - M_RJ is nonsingular (proved above)
         R, J = linalg.pivot_basis(M, g)
-        C = _c_floats(Mz, R, J)
+        C = _c_floats(M, R, J)
     R0, C0 = list(R), C
     s = 0
     for s in range(sweeps + 1):
@@ -115,7 +131,7 @@ def reduced_basis(M, Mz, g, sweeps=6):
                     R[j] = x
             else:  # pragma: no cover - rows of R outside K are zero in C's columns K
                 R[k] = int(i)
-            C = _c_floats(Mz, R, J)
+            C = _c_floats(M, R, J)
             if C is None:  # pragma: no cover - the swap multiplied a nonzero det by |C_ik|
                 R, C = R0, C0
                 break
@@ -126,7 +142,7 @@ def reduced_basis(M, Mz, g, sweeps=6):
         C = C - np.outer(C[:, k], v) / C[i, k]  # absolute error about 1e-16 |C_ik|
         C[i] = 0.0
         C[i, k] = 1.0
-    if s and submatrix(Mz, R, J).rank() != r:  # pragma: no cover - each swap multiplies det by |C_ik| >= 1e3
+    if s and submatrix(M, R, J).rank() != r:  # pragma: no cover - each swap multiplies det by |C_ik| >= 1e3
         R, C = R0, C0
     order = np.argsort(R)  # C's columns in R order
     return C[:, order], sorted(R), J, r, s
@@ -158,19 +174,19 @@ def reduced_split(M, g: int, timings=None):
     E = sorted(p.equalities)
     rest = [i for i in range(n) if i not in p.equalities]
     weights = motion = None
-    MzJ = submatrix(Mz, range(n), J)  # rank r: same kernel of M^T as M
+    MJ = [[row[j] for j in J] for row in M]  # rank r: same kernel of M^T as M
     B = []
     if E:
-        rE = submatrix(MzJ, E, range(r)).rank()
+        rE = submatrix(MJ, E, range(r)).rank()
         B = sorted(E[k] for k in _piv(Cn[E].T, rE))
-        if submatrix(MzJ, B, range(r)).rank() != rE:
-            Bk, _ = linalg.pivot_basis([[int(MzJ[i, j]) for j in range(r)] for i in E], r)
+        if submatrix(MJ, B, range(r)).rank() != rE:
+            Bk, _ = linalg.pivot_basis([MJ[i] for i in E], r)
             B = [E[k] for k in Bk]
         JJ = sorted(_piv(Cn[B], rE))
-        blk = submatrix(MzJ, B, JJ)
+        blk = submatrix(MJ, B, JJ)
         if blk.rank() != rE:
-            _, JJ = linalg.pivot_basis([[int(MzJ[i, j]) for j in range(r)] for i in B], r)
-            blk = submatrix(MzJ, B, JJ)
+            _, JJ = linalg.pivot_basis([MJ[i] for i in B], r)
+            blk = submatrix(MJ, B, JJ)
         others = [i for i in E if i not in B]
         if not others:
             return None
@@ -179,7 +195,7 @@ def reduced_split(M, g: int, timings=None):
         if min(yq) <= 0:
             return None
         lo = flint.fmpq_mat(len(others), 1, yq)
-        rhs = -(flint.fmpq_mat(submatrix(MzJ, others, JJ)).transpose() * lo)
+        rhs = -(flint.fmpq_mat(submatrix(MJ, others, JJ)).transpose() * lo)
         lB = solve_columns(blk.transpose(), rhs)
         if not all(lB[k, 0] > 0 for k in range(len(B))):
             return None
@@ -197,7 +213,7 @@ def reduced_split(M, g: int, timings=None):
             Cr = Cr - (Cr @ Q) @ Q.T
         Bp = sorted(rest[a] for a in _piv(Cr.T, k)) if k else []
         rows = B + Bp
-        sq = submatrix(MzJ, rows, range(r))
+        sq = submatrix(MJ, rows, range(r))
         if sq.rank() != r:
             return None
         vs = v / np.max(np.abs(v[rest]))
