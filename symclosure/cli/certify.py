@@ -87,6 +87,16 @@ def load_model(path, at):
     return model, configuration, digest, M, list(model.matrix.columns), list(model.matrix.rows)
 
 
+def _file_entries(path, fallback):
+    """The entries of a matrix file as the verifier reads them (its texts), or ``fallback`` if it refuses the file."""
+    from symclosure.verify.inputs import read_matrix as read_matrix_text
+
+    try:
+        return [list(row) for row in read_matrix_text(path).rows]
+    except ValueError:
+        return fallback
+
+
 def model_block(path, model, configuration: dict, digest: str) -> dict:
     """The ``model`` block of a report: what M was derived from (checked by :func:`symclosure.verify.fields.check_model`)."""
     return {"name": model.name, "file": str(path), "sha256": digest, "configuration": dict(configuration)}
@@ -131,6 +141,8 @@ def run(args) -> int:
     if result.decided:
         entries = [[format_number(x) for x in row] for row in result.matrix]
         header += matrix_lines(entries, result.columns, result.rows)
+        if model is None:  # a matrix file: embed its own entries, as the verifier reads them (check --matrix compares)
+            entries = _file_entries(args.file, entries)
     if model is not None and result.decided and result.verdict.value == "undetermined":
         if model.grasp.pairings and not model.grasp.contacts:  # shapes give the constraint functions: order 2
             from symclosure.model.modelfile import parse_assignments

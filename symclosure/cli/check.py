@@ -87,16 +87,18 @@ def _check_matrix_file(where, report, path) -> int:
     src = _read(read_matrix, path)
     result = check_report([list(row) for row in src.rows], report)
     problems = list(result.problems)
+    differ = None
     if result.ok:
         for key, names in (("columns", src.column_names), ("rows", src.row_names)):
             if names is not None and isinstance(report.get(key), list) and list(names) != report[key]:
                 problems.append(f"the report's {key} names differ from those of {path}")
         if "M" in report:  # shape and entries already checked by verify.fields
             differ = same_matrix(report["M"], [list(row) for row in src.rows])
-            if differ:
-                problems.append(f"the M embedded in the report is not the matrix of {path} ({differ})")
     if not problems:
         print(f"{where}: certificate verified against {path}: {report.get('verdict')}")
+        if differ:  # the certificate holds for the file's M; the report says it was made for another text of M
+            print(f"  note: the M embedded in the report is not (or not provably) the matrix of {path}: {differ}; "
+                  f"the certificate was checked against {path}")
         for line in result.checked:
             print(f"  checked: {line}")
         return 0

@@ -147,7 +147,7 @@ def test_old_reports_without_embedded_fields_check_as_before(fig3c_report, matri
     assert status == 0 and "the report embeds no M or configuration" in out
 
 
-def test_matrix_file_reports_embed_m_and_it_must_match_the_file(matrices_dir, tmp_path, capsys):
+def test_matrix_file_reports_embed_m_and_check_matrix_compares(matrices_dir, tmp_path, capsys):
     eq41 = str(matrices_dir / "eq41.json")
     status, out, _ = _run(capsys, "certify", eq41, "--json")
     report = json.loads(out)
@@ -157,7 +157,9 @@ def test_matrix_file_reports_embed_m_and_it_must_match_the_file(matrices_dir, tm
     assert _run(capsys, "check", path, "--matrix", eq41)[0] == 0
     report["M"][2][0] = "5"  # the embedded M is no longer the file's (the certificate still holds for the file's)
     status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--matrix", eq41)
-    assert status == 1 and "the M embedded in the report is not the matrix of" in out
+    assert status == 0  # the certificate holds for the file's M, and the output says the report was made for another
+    assert "note: the M embedded in the report is not (or not provably) the matrix of" in out
+    assert "entry [2][0] differs: '5' against '0'" in out
 
 
 @pytest.fixture(scope="module")
