@@ -288,3 +288,30 @@ def test_an_angle_through_its_half_tangent():
                      and (q < p.high or (p.high_closed and p.high == q)))
         M = model.matrix.at({**cfg, "theta_1_1": f"tan_half:{q}"})
         assert certify(M).verdict.value == piece.verdict
+
+
+def _piece_at(b, q):
+    return next(p for p in b.pieces if (p.low < q or (p.low_closed and p.low == q))
+                and (q < p.high or (p.high_closed and p.high == q)))
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.integers(-3, 3), min_size=2, max_size=4), st.lists(st.integers(-3, 3), min_size=1, max_size=3),
+       st.lists(st.fractions(min_value=-2, max_value=2, max_denominator=7), min_size=3, max_size=6))
+def test_pieces_agree_with_certify_anywhere(top, right, points):
+    # Random polynomial torques on two contacts of the square: every piece's verdict holds wherever we look.
+    t_right = sum(c * s**k for k, c in enumerate(top))
+    t_top = sum(c * s**k for k, c in enumerate(right))
+    M = sympy.Matrix([[1, 0, 0], [-1, 0, t_right], [0, 1, 0], [0, -1, t_top]])
+    b = matrix_boundaries(M, s, -2, 2)
+    assert all(p.verdict != "cannot decide" or p.is_point for p in b.pieces)
+    for q in points:
+        q = sympy.Rational(q.numerator, q.denominator)
+        piece = _piece_at(b, q)
+        if piece.verdict in ("cannot decide",):
+            continue
+        assert certify(M.xreplace({s: q})).verdict.value == piece.verdict
