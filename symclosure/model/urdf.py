@@ -63,7 +63,7 @@ __all__ = [
 #: Most joints read from one URDF (the symbolic derivation grows with every joint).
 MAX_URDF_JOINTS = 200
 #: Keys of a side file (TOML): the parts of a model that URDF cannot hold.
-SIDE_KEYS = ("model", "object", "definitions", "contacts", "transmission", "configuration", "palm", "fingers")
+SIDE_KEYS = ("model", "object", "definitions", "contacts", "transmission", "configuration", "palm", "fingers", "hold")
 
 _DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 _JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
@@ -141,6 +141,7 @@ class _Joint:
     rpy: tuple
     axis: tuple
     mimic: tuple | None  # (joint, multiplier, offset)
+    held: tuple | None = None  # a moving joint held rigid by the side file: (cos, sin) or (displacement,)
 
 
 @dataclass(frozen=True)
@@ -277,11 +278,11 @@ def _read(text: str, path: str):
         if not jl:
             raise InputError(f"{where}: no <joint name=...>; expected the joints it drives")
         transmissions.append((acts[0].get("name"), tuple(jl), where))
-    _cross_check(text, path, root, joints, links)
+    _cross_check(path, root, joints, links)
     return root.get("name") or "", links, joints, collisions, transmissions
 
 
-def _cross_check(text: str, path: str, root, joints: dict, links: dict) -> None:
+def _cross_check(path: str, root, joints: dict, links: dict) -> None:
     """yourdfpy reads the same file: its structure must agree with the exact reading."""
     from lxml import etree
     import logging
@@ -373,7 +374,16 @@ class _Frames:
         self.pose[link] = (R, o)
         for j in self.children.get(link, ()):
             Rj = R * _rpy_matrix(j.rpy)
-            self._walk(j.child, Rj, o + R * sympy.Matrix(j.xyz))
+            oj = o + R * sympy.Matrix(j.xyz)
+            if j.held is not None:  # the joint's motion at its held value (Rodrigues about the unit axis)
+                a = sympy.Matrix(j.axis) / sympy.sqrt(sympy.Matrix(j.axis).dot(sympy.Matrix(j.axis)))
+                if len(j.held) == 2:
+                    c, s = j.held
+                    K = sympy.Matrix([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+                    Rj = Rj * (sympy.eye(3) + s * K + (1 - c) * K * K)
+                else:
+                    oj = oj + Rj * (j.held[0] * a)
+            self._walk(j.child, Rj, oj)
 
     def joint_pose(self, j: _Joint):
         """The joint's frame (= its child's frame at q = 0) and its unit axis, in the palm frame."""
@@ -659,7 +669,7 @@ def _side(side, where: str) -> dict:
     if unknown:
         raise InputError(f"{where}: unknown key {unknown[0]!r}; expected one of {', '.join(SIDE_KEYS)} "
                          "(fingers and joints come from the URDF)")
-    for k in ("model", "object", "definitions", "transmission", "configuration"):
+    for k in ("model", "object", "definitions", "transmission", "configuration", "hold"):
         if k in side and not isinstance(side[k], dict):
             raise InputError(f"{where}: {k}: expected a table")
     for k in ("contacts", "fingers"):
@@ -685,6 +695,7 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
     """
     side = _side(side, side_path)
     robot, links, joints, collisions, transmissions = _read(text, path)
+    joints = _hold(joints, side.get("hold", {}), transmissions, side_path, path)
     frames = _Frames(path, links, joints, side.get("palm"))
     notes: list[str] = []
     names, tips = {}, {}
@@ -725,8 +736,9 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
                          f"start at {', '.join(repr(j.name) for j in firsts)}")
     in_fingers = {(j if isinstance(j, str) else j["name"]) for f in fingers for j in f["joints"]}
     for j in joints.values():
-        if j.type != "fixed" and j.name not in in_fingers:  # pragma: no cover - every moving joint is below the palm
-            raise InputError(f"{path}: joint {j.name!r} is on no finger")
+        if j.type != "fixed" and j.name not in in_fingers:
+            raise InputError(f"{path}: joint {j.name!r} is not on a finger of the palm {frames.palm!r}; import the "
+                             "hand alone, or hold the joint in the side file (hold = {{ NAME = VALUE }})")
 
     # transmission: mimic couplings, URDF transmissions, then the side file's elements and the flags
     tr_side = side.get("transmission", {})
@@ -784,6 +796,49 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
         data["configuration"] = side["configuration"]
         _check_mimic_positions(joints, side["configuration"], side_path)
     return data, notes
+
+
+def _hold(joints: dict, hold: dict, transmissions, where: str, path: str) -> dict:
+    """The side file's ``hold = { JOINT = VALUE }``: moving joints made rigid at an exact value (a spread joint)."""
+    from dataclasses import replace
+
+    from symclosure.model.quantities import angle, cos_sin, exact_expr
+
+    if not hold:
+        return joints
+    out, values = dict(joints), {}
+    for name, value in hold.items():
+        hw = f"{where}: hold.{name}"
+        if name not in joints or joints[name].type == "fixed":
+            raise InputError(f"{hw}: not a moving <joint> of {path}")
+        value = str(value) if isinstance(value, decimal.Decimal) else value
+        if isinstance(value, bool) or not isinstance(value, (int, str)):
+            raise InputError(f"{hw}: expected an exact value such as \"0\", \"30 deg\" or \"1/2\"")
+        j = joints[name]
+        if j.type == "prismatic":
+            q = exact_expr(value, hw)
+            held = (q,)
+        else:
+            a = angle(value, hw)
+            q = a.expr if hasattr(a, "tan_half") else a
+            held = tuple(sympy.sympify(v) for v in cos_sin(a))
+        out[name] = replace(j, type="fixed", held=held)
+        values[name] = q
+    for j in list(out.values()):
+        if j.mimic and (j.name in hold) != (j.mimic[0] in hold):
+            raise InputError(f"{where}: hold: joint {j.name!r} mimics {j.mimic[0]!r}; hold both or neither "
+                             "(a held joint is not a coordinate of M)")
+        if j.mimic and j.name in hold:  # both held: the values must satisfy the mimic, and no coupling is left
+            a, m, c = j.mimic
+            if not _zero(values[j.name] - m * values[a] - c, f"{where}: hold"):
+                raise InputError(f"{where}: hold: {j.name} = {hold[j.name]} but the URDF's mimic needs "
+                                 f"{j.name} = {m}*{a} + {c} = {_text(m * values[a] + c)}")
+            out[j.name] = replace(j, mimic=None)
+    for act, jl, tw in transmissions:
+        for jn, _ in jl:
+            if jn in hold:
+                raise InputError(f"{tw}: joint {jn!r} is held by {where}; a transmission drives moving joints")
+    return out
 
 
 def _check_mimic_positions(joints: dict, conf: dict, where: str) -> None:

@@ -577,3 +577,58 @@ def test_mutated_urdfs_give_one_line_errors_or_a_model():
             refused += 1
             assert "\n" not in str(exc) and str(exc).startswith("f.urdf: "), str(exc)
     assert refused > 10  # most mutations break the file
+
+
+def _spread(mimic=""):
+    """A Barrett-like finger with its spread joint s (axis z) before the flexion joints (axis -y)."""
+    return f"""<robot name="spread">
+  <link name="palm"/> <link name="knuckle"/> <link name="p1"/> <link name="p2"/>
+  <joint name="s" type="revolute"><parent link="palm"/><child link="knuckle"/><origin xyz="2 0 0"/>
+    <axis xyz="0 0 1"/></joint>
+  <joint name="a" type="revolute"><parent link="knuckle"/><child link="p1"/><origin xyz="0.5 0 0"/>
+    <axis xyz="0 -1 0"/></joint>
+  <joint name="b" type="revolute"><parent link="p1"/><child link="p2"/><origin xyz="3 0 0"/>
+    <axis xyz="0 -1 0"/></joint>
+  <link name="q1"/>
+  <joint name="s2" type="revolute"><parent link="palm"/><child link="q1"/><origin xyz="-2 0 0"/>
+    <axis xyz="0 0 1"/>{mimic}</joint>
+  <joint name="c" type="prismatic"><parent link="q1"/><child link="q2"/><axis xyz="1 0 0"/></joint>
+  <link name="q2"/>
+</robot>"""
+
+
+def test_a_spread_joint_is_refused_unless_held():
+    _refused(_spread(), "joint 'a': axis (0, -1, 0) is not parallel to the finger's first axis (0, 0, 1)")
+
+
+def test_held_joints_are_rigid_at_their_exact_value():
+    """hold = { s = "tan_half:1/2" }: the spread turns the finger's plane by that angle; s is no coordinate of M."""
+    side = {**SIDE_ONE, "hold": {"s": "tan_half:1/2", "s2": "90 deg"}}
+    data, _ = urdf_to_model(_spread(), "spread.urdf", side)
+    f1, f2 = data["fingers"]
+    assert f1["joints"] == ["a", "b"] and f1["lengths"] == ["3", "0"]
+    assert f1["base"]["position"] == ["23/10", "2/5", "0"]  # (2, 0, 0) + R_z(s) (1/2, 0, 0), cos s = 3/5
+    assert f1["base"]["rotation"] == {"z": "tan_half:1/2", "x": "90 deg"}
+    assert f2["joints"] == [{"name": "c", "kind": "prismatic", "axis": "x"}]
+    assert f2["base"]["position"] == ["-2", "0", "0"]
+    R = rotation(**{k: v for k, v in f2["base"]["rotation"].items()})
+    assert list(R[:, 0]) == [0, 1, 0]  # the slide turned by 90 degrees about z
+
+
+def test_held_mimic_pairs_must_agree():
+    mimic = '<mimic joint="s" multiplier="-1"/>'
+    data, _ = urdf_to_model(_spread(mimic), "spread.urdf", {**SIDE_ONE, "hold": {"s": "30 deg", "s2": "-30 deg"}})
+    assert "transmission" not in data  # both held: no coupling is left
+    _refused(_spread(mimic), "side.toml: hold: s2 = 30 deg but the URDF's mimic needs s2 = -1*s + 0 = -pi/6",
+             side={**SIDE_ONE, "hold": {"s": "30 deg", "s2": "30 deg"}}, side_path="side.toml")
+    _refused(_spread(mimic), "side.toml: hold: joint 's2' mimics 's'; hold both or neither",
+             side={**SIDE_ONE, "hold": {"s": "30 deg"}}, side_path="side.toml")
+    _refused(_spread(), "side.toml: hold.zz: not a moving <joint> of hand.urdf",
+             side={**SIDE_ONE, "hold": {"zz": "0"}}, side_path="side.toml")
+
+
+def test_a_moving_joint_off_the_palm_is_refused():
+    more = '<link name="arm"/><link name="arm2"/><joint name="elbow" type="revolute"><parent link="arm"/>' \
+           '<child link="arm2"/><axis xyz="0 0 1"/></joint>'
+    _refused(_finger(more=more), "joint 'elbow' is not on a finger of the palm 'palm'",
+             side={**SIDE_ONE, "palm": "palm"})
