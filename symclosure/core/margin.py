@@ -355,6 +355,10 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
         if name == Verdict.UNDETERMINED.value and t != 0:
             raise InputError(f"verdict 'undetermined' given, but the motion {[format_number(v) for v in w]} "
                              "is strict on every row: the grasp is not form-closed (eq. 36)")
+        if name == Verdict.UNDETERMINED.value and all(v > 0 for v in z[:n]) and linalg.rank(
+                [list(row) for row in matrix], g) == g:  # y / ||M_i|| > 0 with y^T N = 0, and rank g: eq. 37
+            raise InputError("verdict 'undetermined' given, but the dual weights are positive on every row and "
+                             f"rank M = g = {g}: the grasp is form-closed (eq. 37)")
     else:
         lam, t = x[:n], x[n]
         primal, dual = {"weights": lam, "t": t}, {"motion": z[:g], "s": z[g]}

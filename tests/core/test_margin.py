@@ -78,6 +78,7 @@ def test_a_certification_may_be_passed_as_the_verdict():
         ([[1, 0], [0, 1], [1, 1]], "form-closed", "no weights are positive on every row"),
         ([[1], [2]], "form-closed", "the weights problem has no optimum"),
         (EQ41, "form-closed (order 2)", "expected one of"),
+        (EQ41, "undetermined", "the grasp is form-closed"),
     ],
 )
 def test_a_wrong_verdict_is_refused_in_one_line(M, verdict, says):
