@@ -23,13 +23,15 @@ from fractions import Fraction as F
 
 import cdd.gmp as cdd
 
-from bench_certify import float_test, random_system
-from systems import near_degenerate
+from bench_certify import float_test
+from systems import near_degenerate, random_system  # random_system: bench_certify's systems, built faster
 from symclosure import Verdict, certify
+from symclosure.core.rational import EXACT_LP, PROPOSED, REDUCED, SIMPLEX
 from symclosure.exact.linalg import integer_rows, rank
 from symclosure.verify.rational import check_report
 
 SMALL = [(6, 8), (15, 20), (30, 40)]
+HOW = {PROPOSED: "float", REDUCED: "reduced", SIMPLEX: "simplex", EXACT_LP: "exactLP"}
 BIG = [(60, 100), (200, 300)]
 
 
@@ -81,7 +83,7 @@ def cases(sizes, rng):
 def run(sizes, seed: int, limit: float) -> None:
     rng = random.Random(seed)
     wrong = {"symclosure": 0, "cdd.gmp": 0, "float": 0}
-    timeouts = 0
+    timeouts = fallbacks = 0
     print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'how':>8s} {'cdd.gmp s':>10s} {'float s':>8s}"
           f" {'cdd/sym':>8s} {'sym/float':>9s}")
     for name, M, kind in cases(sizes, rng):
@@ -102,10 +104,12 @@ def run(sizes, seed: int, limit: float) -> None:
         else:
             wrong["cdd.gmp"] += vc != kind.value
             cdd_s = f"{tc:.3f}"
-        how = {"float proposal (HiGHS), exact check": "float", "exact LP (cdd.gmp)": "exactLP"}.get(r.method, "reduced")
+        how = HOW.get(r.method, r.method)
+        fallbacks += how == "exactLP"
         print(f"{name:34s} {r.verdict.value:16s} {ts:12.3f} {how:>8s} {cdd_s:>10s} {tf:8.3f}"
               f" {tc / ts:8.1f} {ts / tf:9.1f}", flush=True)
-    print(f"wrong verdicts: {wrong}; cdd.gmp timeouts (> {limit:.0f} s): {timeouts}")
+    print(f"wrong verdicts: {wrong}; cdd.gmp timeouts (> {limit:.0f} s): {timeouts}; "
+          f"symclosure needed cdd.gmp's exact LP (how = exactLP) {fallbacks} times")
 
 
 if __name__ == "__main__":

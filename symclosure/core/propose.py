@@ -28,11 +28,17 @@ __all__ = ["Proposal", "pivot_columns", "pivot_rows", "propose_split"]
 
 @dataclass(frozen=True)
 class Proposal:
-    """A float guess: ``equalities`` (row indices), ``motion`` and ``weights`` (float arrays)."""
+    """A float guess: ``equalities`` (row indices), ``motion`` and ``weights`` (float arrays).
+
+    ``basis``, when HiGHS reports one: the status of each column (w, then t)
+    and of each row, as ``(basic columns, basic rows, columns at their upper
+    bound)``, a warm start for the exact simplex (:mod:`symclosure.core.simplex`).
+    """
 
     equalities: frozenset[int]
     motion: np.ndarray
     weights: np.ndarray
+    basis: tuple[frozenset[int], frozenset[int], frozenset[int]] | None = None
 
 
 def _highs_highspy(c, A_ub, lower, upper):
@@ -63,7 +69,16 @@ def _highs_highspy(c, A_ub, lower, upper):
     if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
         return None
     sol = h.getSolution()
-    return np.array(sol.col_value), np.array(sol.row_dual)
+    basis = None
+    b = h.getBasis()
+    if b.valid:
+        basic, upper = highspy.HighsBasisStatus.kBasic, highspy.HighsBasisStatus.kUpper
+        basis = (
+            frozenset(j for j, st in enumerate(b.col_status) if st == basic),
+            frozenset(i for i, st in enumerate(b.row_status) if st == basic),
+            frozenset(j for j, st in enumerate(b.col_status) if st == upper),
+        )
+    return np.array(sol.col_value), np.array(sol.row_dual), basis
 
 
 def _highs_scipy(c, A_ub, lower, upper):  # pragma: no cover - only without highspy
@@ -72,7 +87,7 @@ def _highs_scipy(c, A_ub, lower, upper):  # pragma: no cover - only without high
     res = linprog(c, A_ub=A_ub, b_ub=np.zeros(len(A_ub)), bounds=list(zip(lower, upper)), method="highs")
     if res.status != 0:
         return None
-    return res.x, np.asarray(res.ineqlin.marginals)
+    return res.x, np.asarray(res.ineqlin.marginals), None
 
 
 def propose_split(A: np.ndarray) -> Proposal | None:
@@ -98,11 +113,11 @@ def propose_split(A: np.ndarray) -> Proposal | None:
     solved = (_highs_highspy if highspy is not None else _highs_scipy)(c, A_ub, lower, upper)
     if solved is None:
         return None
-    x, duals = solved
+    x, duals, basis = solved
     w, t = x[:g], x[g:]
     weights = -duals  # HiGHS row duals are <= 0 for <= rows of a min
     equalities = frozenset(int(i) for i in np.flatnonzero(t < 0.5))
-    return Proposal(equalities=equalities, motion=w, weights=weights)
+    return Proposal(equalities=equalities, motion=w, weights=weights, basis=basis)
 
 
 def pivot_columns(A: np.ndarray, k: int | None = None) -> list[int]:

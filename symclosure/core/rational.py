@@ -15,8 +15,10 @@ and :math:`C = \\{\\dot w : M_E \\dot w = 0,\\ M_{\\bar E} \\dot w \\ge 0\\}`,
 whose generators come from a double description of that reduced cone only.
 
 A float LP (HiGHS) proposes E, the motion and the weights; exact code rebuilds
-them on exact subspaces and checks them. If that fails, cdd.gmp's exact LPs
-find them. Either way, :mod:`symclosure.verify.rational` re-verifies the result before
+them on exact subspaces and checks them (on M, then on a reduced basis of
+col(M)). If that fails, exact simplex pivots from HiGHS's basis
+(:mod:`symclosure.core.simplex`) decide, and cdd.gmp's exact LPs last. Either way,
+:mod:`symclosure.verify.rational` re-verifies the result before
 it is returned.
 """
 
@@ -33,13 +35,15 @@ from symclosure.exact import linalg
 from symclosure.core.certificate import FreeCone, Verdict
 from symclosure.core.propose import pivot_columns, pivot_rows, propose_split
 
-__all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "basis_rows_of", "exact_split", "rational_pieces"]
+__all__ = ["EXACT_LP", "PROPOSED", "REDUCED", "SIMPLEX", "basis_rows_of", "exact_split", "rational_pieces"]
 
 Vector = tuple[Fraction, ...]
 #: Method label: the HiGHS proposal, rebuilt and checked exactly.
 PROPOSED = "float proposal (HiGHS), exact check"
 #: Method label: the proposal on an exact well-scaled basis of col(M), checked exactly.
 REDUCED = "float proposal on a reduced basis (HiGHS), exact check"
+#: Method label: exact simplex pivots (FLINT) from HiGHS's basis decided.
+SIMPLEX = "exact simplex from a float basis"
 #: Method label: cdd.gmp's exact LP decided.
 EXACT_LP = "exact LP (cdd.gmp)"
 
@@ -268,11 +272,16 @@ def rational_pieces(matrix, g: int, method: str = "auto"):
     if method == "auto":  # floats propose, exact code checks: the plain proposal, then one on a reduced basis
         from symclosure.core.reduced import reduced_split
 
-        for propose, label in ((_exact_from_proposal, PROPOSED), (reduced_split, REDUCED)):
-            split = propose(matrix, g)
-            if split is not None:
-                used = label
-                break
+        split, used = _exact_from_proposal(matrix, g), PROPOSED
+        found: dict = {}
+        if split is None:
+            split, used = reduced_split(matrix, g, found=found), REDUCED
+        if split is None:  # exact simplex pivots from HiGHS's basis
+            from symclosure.core.simplex import simplex_split
+
+            split, used = simplex_split(matrix, g, found.get("J"), found.get("basis")), SIMPLEX
+        if split is None:
+            used = EXACT_LP
     if split is None:  # the last resort: cdd.gmp's exact LP (its answer checked exactly too)
         split = exact_split(matrix, g)
     E, weights, motion = split

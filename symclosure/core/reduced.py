@@ -148,7 +148,20 @@ def reduced_basis(M, Mz, g, sweeps=6):
     return C[:, order], sorted(R), J, r, s
 
 
-def reduced_split(M, g: int, timings=None):
+def _warm_start(p, n: int, r: int):
+    """HiGHS's basis on C as a basis of the exact LP on M_J, when every u is basic (w_J = M_RJ^{-1} u then is)."""
+    if p.basis is None:
+        return None
+    cols, rows, upper = p.basis
+    if not all(j in cols for j in range(r)):
+        return None
+    from symclosure.core.simplex import Basis
+
+    basic = list(range(r)) + [r + i for i in range(n) if r + i in cols] + [r + n + i for i in sorted(rows)]
+    return Basis(basic, {r + i for i in range(n) if r + i in upper})
+
+
+def reduced_split(M, g: int, timings=None, found=None):
     """(E, weights, motion) from a HiGHS proposal on the reduced basis C, checked exactly; or None.
 
     M has integer rows. The weights are the floats' exact binary values on E - B
@@ -156,6 +169,9 @@ def reduced_split(M, g: int, timings=None):
     that is well conditioned in C; the motion solves ``[M_B; M_B'] w = [0; (C u)_B']``.
     Everything is then checked on M with integers: ``lambda^T M = 0`` with
     support E, ``M_E w = 0`` and ``M_i w > 0`` off E. None means: ask the exact LP.
+
+    ``found``, a dict, receives the columns J and HiGHS's basis in the exact
+    simplex's numbering (:class:`symclosure.core.simplex.Basis`), its warm start.
     """
     t0 = time.perf_counter()
     n = len(M)
@@ -169,6 +185,9 @@ def reduced_split(M, g: int, timings=None):
     t1 = time.perf_counter()
     p = propose_split(Cn)
     t2 = time.perf_counter()
+    if found is not None:
+        found["J"] = J
+        found["basis"] = _warm_start(p, n, r) if p is not None else None
     if p is None:
         return None
     E = sorted(p.equalities)
