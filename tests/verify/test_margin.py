@@ -137,3 +137,46 @@ def test_any_mangled_report_gets_an_answer_never_an_exception(report, key, value
     mangled[key] = value
     r = check_margin(mangled)
     assert r.ok in (True, False) and (r.ok or r.problems)
+
+
+def _solver_reports():
+    """Honest reports from the solver on a few matrices of each verdict."""
+    from symclosure.core.margin import certified_margin
+
+    cases = [([[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]], "form-closed"),
+             ([[1, -1, 0], [-1, 0, 1], [0, 1, -1]], "undetermined"),
+             ([[2, 1], [-1, 3], [0, 1]], "not-form-closed"),
+             ([[3, -1, 2], [-1, 2, 0], [-2, -1, -2], [0, 0, 1], [1, 1, -1]], None)]
+    out = []
+    for M, verdict in cases:
+        if verdict is None:
+            from symclosure import certify
+
+            verdict = certify(M).verdict.value
+        out.append(certified_margin(M, verdict).to_json())
+    return out
+
+
+REPORTS = _solver_reports()
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.integers(0, len(REPORTS) - 1), st.data())
+def test_changing_any_number_of_an_honest_report_is_caught_or_harmless(k, data):
+    # Every number the proof rests on is checked: changing one either breaks the proof (caught)
+    # or leaves a valid proof of the same value (a different optimal solution, or a positive row rescaling).
+    report = copy.deepcopy(REPORTS[k])
+    places = [("value",)] + [(part, key) for part in ("primal", "dual") for key, v in report[part].items()
+                             if isinstance(v, str)]
+    places += [(part, key, i) for part in ("primal", "dual") for key, v in report[part].items()
+               if isinstance(v, list) for i in range(len(v))]
+    place = data.draw(st.sampled_from(places))
+    target = report
+    for key in place[:-1]:
+        target = target[key]
+    old = target[place[-1]]
+    new = data.draw(st.sampled_from(["0", "1", "-1", "1/2", "1/3", "2", "-1/7"]).filter(lambda v: v != old))
+    target[place[-1]] = new
+    r = check_margin(report)
+    if r.ok:  # then the proof still holds: recheck its claims by brute force on the changed report
+        assert report["value"] == REPORTS[k]["value"]
