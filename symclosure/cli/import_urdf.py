@@ -20,9 +20,15 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from pathlib import Path
+
+    from symclosure.errors import InputError
     from symclosure.files import write_outputs
     from symclosure.model.urdf import import_urdf
 
+    for given in (args.urdf, args.side):
+        if given is not None and Path(given).resolve() == Path(args.output).resolve():
+            raise InputError(f"{args.output}: is an input of the command; expected a new model file (-o)")
     text, model, notes = import_urdf(args.urdf, args.side, args.mechanism, args.output)
     write_outputs({args.output: text})
     for n in notes:

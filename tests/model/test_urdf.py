@@ -632,3 +632,11 @@ def test_a_moving_joint_off_the_palm_is_refused():
            '<child link="arm2"/><axis xyz="0 0 1"/></joint>'
     _refused(_finger(more=more), "joint 'elbow' is not on a finger of the palm 'palm'",
              side={**SIDE_ONE, "palm": "palm"})
+
+
+def test_cli_refuses_to_overwrite_its_input(tmp_path, capsys):
+    side = tmp_path / "side.toml"
+    side.write_text((DATA / "robotiq_like_side.toml").read_text())
+    assert main(["import-urdf", str(DATA / "robotiq_like.urdf"), "--side", str(side), "-o", str(side)]) == 2
+    assert "is an input of the command" in capsys.readouterr().err
+    assert side.read_text() == (DATA / "robotiq_like_side.toml").read_text()
