@@ -22,7 +22,7 @@ from symclosure.sweep import driver
 from symclosure.sweep.driver import plan, run_plan
 from symclosure.sweep.grid import Axis, Grid, parse_vary
 
-__all__ = ["Axis", "Grid", "parse_vary", "plan", "run_plan", "sweep"]
+__all__ = ["Axis", "Grid", "parse_vary", "plan", "run_plan"]
 
 
 class _CallablePackage(types.ModuleType):
