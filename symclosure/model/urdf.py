@@ -454,6 +454,8 @@ def _check_rotation(R, angles: dict, where: str) -> None:
 
 def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, collisions: dict) -> dict:
     """One planar finger from the chain that starts at ``first``."""
+    from symclosure.exact.parse import ALLOWED_NAMES
+
     chain, body = [], None
     j = first
     while True:
@@ -498,8 +500,6 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
     joints, lengths = [], []
     for i, ((jj, body), (Rj, oj, a)) in enumerate(zip(chain, poses)):
         jw = f"{path}: joint {jj.name!r}"
-        from symclosure.exact.parse import ALLOWED_NAMES
-
         if not jj.name.isidentifier() or jj.name in _POSE_NAMES or jj.name in ALLOWED_NAMES:
             raise InputError(f"{jw}: the name is a coordinate of the model; expected an identifier such as "
                              "theta_1_1 that is neither an object pose coordinate nor a name of exact expressions "
@@ -549,12 +549,13 @@ def _finger(path, frames: _Frames, first: _Joint, name: str, tip, notes: list, c
                     ends.append(pad.pop("_end"))
                 else:
                     pad.pop("_end")
-    if tip is None and tip_seg is not None:  # the last phalanx ends at its tip link
-        tip = sympy.radsimp(tip_seg.dot(x))
-        if not _vzero(tip_seg - tip * x, where) or _sign(tip, where) < 0:
-            raise InputError(f"{path}: link {tips[0]!r}: the fingertip {_vec(origins[-1] + tip_seg)} is not on the "
-                             f"finger's line from {last_joint.name!r} (direction {_vec(x)}) at q = 0; expected a "
-                             "straight planar finger (or give its tip length in the side file)")
+    if tip is None and tip_seg is not None:  # the last phalanx ends at its tip link, if that is on its line
+        along = sympy.radsimp(tip_seg.dot(x))
+        if _vzero(tip_seg - along * x, where) and _sign(along, where) >= 0:
+            tip = along
+        else:
+            notes.append(f"{path}: link {tips[0]!r}, fixed to the last phalanx of finger {name}, is not on its line "
+                         f"from {last_joint.name!r} (at {_vec(origins[-1] + tip_seg)}): not taken as the fingertip")
     if tip is None:  # the last phalanx ends where its farthest pad does
         tip = sympy.Integer(0)
         for e in ends:

@@ -431,10 +431,14 @@ def test_imported_finger_moves_as_the_urdf_says(seed):
             assert sympy.expand(Rm.xreplace(values)) == R * R0  # the phalanx frame: the link's rotation, then the base's
 
 
-def test_tip_link_off_the_line_is_refused():
+def test_a_link_off_the_line_is_no_fingertip():
     more = '<link name="tip"/><joint name="t" type="fixed"><parent link="p2"/><child link="tip"/>' \
            '<origin xyz="1 1 0"/></joint>'
-    _refused(_finger(more=more), "link 'tip': the fingertip (31/10, 1, 0) is not on the finger's line")
+    coll = '<collision><origin xyz="0.5 0 0"/><geometry><sphere radius="0.25"/></geometry></collision>'
+    data, notes = urdf_to_model(_finger(more=more, collisions=coll), "one.urdf", SIDE_ONE)
+    assert data["fingers"][0]["lengths"] == ["2", "3/4"]  # from the pad
+    assert notes == ["one.urdf: link 'tip', fixed to the last phalanx of finger f1, is not on its line from 'b' "
+                     "(at (31/10, 1, 0)): not taken as the fingertip"]
 
 
 def test_tip_link_gives_the_last_length():
