@@ -46,6 +46,7 @@ FILE.toml`` (:mod:`symclosure.cli.check`).
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import mpmath
@@ -222,7 +223,7 @@ def _strict(e, what: str) -> int:
             raise _Fail(f"{what}: {echo(e)} is 0")
         return 1 if e > 0 else -1
     for dps in (30, 60, 120, 240, 480, 960):
-        with mpmath.workdps(dps):
+        with _interval_dps(dps):
             try:
                 x = _iv(e)
             except (ValueError, ZeroDivisionError, TypeError, OverflowError):
@@ -232,6 +233,17 @@ def _strict(e, what: str) -> int:
             if x.b < 0:
                 return -1
     raise _Fail(f"{what}: {_show(e)} is not proved nonzero")
+
+
+@contextmanager
+def _interval_dps(dps: int):
+    """Interval arithmetic (``mpmath.iv``, whose precision is its own, not ``mpmath.mp``'s) at ``dps`` digits."""
+    old = mpmath.iv.dps
+    mpmath.iv.dps = dps
+    try:
+        yield
+    finally:
+        mpmath.iv.dps = old
 
 
 def _defined(e, at: dict, what: str) -> None:
