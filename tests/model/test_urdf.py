@@ -644,3 +644,28 @@ def test_cli_refuses_to_overwrite_its_input(tmp_path, capsys):
     assert main(["import-urdf", str(DATA / "robotiq_like.urdf"), "--side", str(side), "-o", str(side)]) == 2
     assert "is an input of the command" in capsys.readouterr().err
     assert side.read_text() == (DATA / "robotiq_like_side.toml").read_text()
+
+
+def test_continuous_is_revolute_and_prismatic_slides_along_y():
+    text = _finger('<origin xyz="2 0 0"/><axis xyz="0 1 0"/>', types=("continuous", "prismatic"))
+    data, _ = urdf_to_model(text, "one.urdf", SIDE_ONE)
+    assert data["fingers"][0]["joints"] == ["a", {"name": "b", "kind": "prismatic", "axis": "y"}]
+    _refused(_finger('<origin xyz="2 0 0"/><axis xyz="0 -1 0"/>', types=("revolute", "prismatic")),
+             "joint 'b': slides along (0, -1, 0); a prismatic joint of finger f1 slides along its +x (1, 0, 0) or +y")
+
+
+def test_transmission_reductions_multiply_and_side_actuators_replace():
+    more = ('<transmission name="t1"><mechanicalReduction>2</mechanicalReduction><actuator name="m">'
+            '<mechanicalReduction>3</mechanicalReduction></actuator><joint name="a">'
+            '<mechanicalReduction>0.5</mechanicalReduction></joint></transmission>'
+            '<transmission name="t2"><actuator name="m"/><joint name="b"/></transmission>')
+    side = {**SIDE_ONE, "transmission": {"actuators": [{"name": "m", "control": "locked"}]}}
+    data, _ = urdf_to_model(_finger(more=more), "one.urdf", side, ["b=ratchet:-1"])
+    tr = data["transmission"]
+    assert tr["actuators"] == [{"name": "m", "control": "locked"}]  # the side file's, once
+    assert tr["links"] == [{"from": "m", "to": "a", "kind": "ratio", "ratio": "3"},
+                           {"from": "m", "to": "b", "kind": "ratio", "ratio": "1"}]
+    assert tr["unidirectional"] == [{"name": "ratchet at b", "at": "b", "kind": "ratchet", "direction": -1}]
+    m = _load(data)
+    K, L = m.matrix.K, m.matrix.L
+    assert K.tolist() == [[0, -1]] and L.tolist() == [[3, 1], [-3, -1]]  # the locked actuator: 3 a' + b' = 0
