@@ -167,7 +167,9 @@ def parse(text, names: dict, what: str, functions: dict | None = None) -> sympy.
         if not isinstance(raw, sympy.Basic):
             raise _Refused(f"{what}: {echo(text)} is not an expression")
         _screen(raw, text, what)
-        e = parse_expr(text, local_dict=local, global_dict={"__builtins__": {}}, evaluate=True, **options)
+        # the transformations write Integer(...) and Rational(...): present whatever ``functions`` holds
+        e = parse_expr(text, local_dict=local, evaluate=True, **options,
+                       global_dict={"__builtins__": {}, "Integer": sympy.Integer, "Rational": sympy.Rational})
     except _Refused:
         raise
     except (RecursionError, MemoryError):

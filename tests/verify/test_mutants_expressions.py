@@ -12,8 +12,8 @@ from __future__ import annotations
 import pytest
 import sympy
 
-from symclosure.verify.expressions import (MAX_DIGITS, MAX_PI_DENOMINATOR, MAX_ROOT_DIGITS, degree_bound,
-                                           parse)
+from symclosure.verify.expressions import (MAX_DIGITS, MAX_EXPRESSION_CHARS, MAX_LITERAL_DIGITS, MAX_NESTING,
+                                           MAX_PI_DENOMINATOR, MAX_POWER, MAX_ROOT_DIGITS, degree_bound, parse)
 
 
 def _refused(text, *needles):
@@ -129,3 +129,95 @@ def test_a_number_of_max_digits_digits_is_read_and_one_more_is_refused():
     _refused("10**4000", f"MAX_DIGITS = {MAX_DIGITS}")
     _refused("10**3999 * 10", f"MAX_DIGITS = {MAX_DIGITS}")
     _refused("1/(10**3999 * 10)", f"MAX_DIGITS = {MAX_DIGITS}")
+
+
+# -- the power screen (_screen) -----------------------------------------------------------------
+def test_the_power_limit_at_its_boundary():
+    # x__screen__mutmut_4 (>= MAX_POWER): an exponent of exactly MAX_POWER is read
+    assert MAX_POWER == 10_000
+    x = sympy.Symbol("x")
+    assert parse("x**10000", {"x": x}, "w") == x**10_000
+    assert parse("2**10000", {}, "w") == 2**10_000
+    _refused("2**10001", "raises to a power beyond", "MAX_POWER = 10000")
+
+
+def test_a_power_of_too_many_digits_is_refused_even_when_it_cancels():
+    # x__screen__mutmut_9 (log / exponent), 16 (the exponent read as 15), 19 (> MAX_DIGITS): the
+    # evaluated value is 0, so only the screen of the unevaluated power can refuse it; and the
+    # message echoes the text (x__screen__mutmut_21)
+    _refused("10**4000 - 10**4000", "'10**4000 - 10**4000' makes a number of more than MAX_DIGITS = 4000 digits")
+    _refused("(10**2)**2000 - 10**4000", "makes a number of more than MAX_DIGITS")
+    assert parse("10**3999 - 10**3999", {}, "w") == 0
+
+
+# -- parse: what is read, and each refusal with its message ---------------------------------------
+@pytest.mark.parametrize("value", [True, False, 1.5, None, [1], {"a": 1}])
+def test_only_strings_and_integers_are_read(value):
+    _refused(value, "is not an exact number or expression (a string)")
+
+
+def test_integers_up_to_the_literal_limit():
+    assert MAX_LITERAL_DIGITS == 1000
+    assert parse(10**999, {}, "w") == 10**999 and parse(-7, {}, "w") == -7
+    _refused(10**1000, "an integer literal of 1,001 digits", "MAX_LITERAL_DIGITS = 1,000")
+    _refused(2**3329, "an integer literal of 1,003 digits")  # 3330 bits: still counted by its digits
+    _refused(10**5000, "an integer of more than MAX_LITERAL_DIGITS = 1000 digits")  # never printed
+    assert parse("1" * 1000, {}, "w") == int("1" * 1000)
+    _refused("1" * 1001, "an integer literal of 1,001 digits")
+
+
+def test_the_length_limit_at_its_boundary():
+    assert MAX_EXPRESSION_CHARS == 20_000
+    text = "+".join(["1" * 999] * 20) + " "
+    assert len(text) == 20_000 and parse(text, {}, "w") == 20 * int("1" * 999)
+    _refused(text + "1", "an expression of 20,001 characters", "MAX_EXPRESSION_CHARS = 20,000")
+
+
+@pytest.mark.parametrize("text", ["", "   ", "1;2", "a__b", "x.__class__", "1 # 2", "'1'"])
+def test_what_is_not_an_expression_is_refused(text):
+    _refused(text, f"{text!r} is not an exact expression")
+
+
+def test_the_nesting_limit_at_its_boundary():
+    assert MAX_NESTING == 100
+    assert parse("(" * 100 + "1" + ")" * 100, {}, "w") == 1
+    assert parse("-" * 99 + "1", {}, "w") == -1
+    _refused("(" * 101 + "1" + ")" * 101, "nests deeper than the verifier's limit MAX_NESTING = 100")
+    _refused("-" * 100 + "1", "nests deeper")
+    _refused("1" + " " * 100 + "+1", "nests deeper")
+
+
+def test_decimal_exponents_up_to_the_literal_limit():
+    assert parse("2e3", {}, "w") == 2000 and parse("2.5e-3", {}, "w") == sympy.Rational(1, 400)
+    assert parse("1e1000", {}, "w") == 10**1000 and parse("1E-1000", {}, "w") == sympy.Rational(1, 10**1000)
+    _refused("1e1001", "has a decimal exponent beyond the verifier's limit MAX_LITERAL_DIGITS = 1000")
+    _refused("1e-1001", "has a decimal exponent beyond")
+
+
+def test_names_are_the_given_symbols_and_functions_only():
+    x = sympy.Symbol("x")
+    assert parse("x**2 + sin(x)", {"x": x}, "w") == x**2 + sympy.sin(x)
+    _refused("y + 1", "unknown name 'y' in 'y + 1'")
+    with pytest.raises(ValueError, match="unknown name 'sin'"):
+        parse("sin(1)", {}, "w", functions={"cos": sympy.cos})
+    assert parse("cos(0)", {}, "w", functions={"cos": sympy.cos}) == 1
+    assert parse("Rational(1, 3) + Integer(5)", {}, "w") == sympy.Rational(16, 3)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("1,2", "'1,2' is not an expression"),
+    ("sin", "'sin' is not an expression"),
+    ("1+", "cannot read '1+'"),
+    ("log(0)", "'log(0)' is not a finite number"),
+    ("0**-1", "'0**-1' is not a finite number"),
+    ("1/0", "'1/0' is not a finite number"),
+    ("1" + "+1" * 9999, "is too long or too deeply nested to read"),
+])
+def test_what_cannot_be_read_is_refused_in_one_line(text, message):
+    _refused(text, message)
+
+
+def test_exact_decimals_and_xor():
+    assert parse("1.5", {}, "w") == sympy.Rational(3, 2)
+    assert parse("3^2", {}, "w") == 9
+    assert parse("E**(1/2)", {}, "w") == sympy.exp(sympy.Rational(1, 2))
