@@ -63,7 +63,8 @@ __all__ = [
 #: Most joints read from one URDF (the symbolic derivation grows with every joint).
 MAX_URDF_JOINTS = 200
 #: Keys of a side file (TOML): the parts of a model that URDF cannot hold.
-SIDE_KEYS = ("model", "object", "definitions", "contacts", "transmission", "configuration", "palm", "fingers", "hold")
+SIDE_KEYS = ("model", "object", "definitions", "contacts", "transmission", "configuration", "palm", "fingers", "hold",
+             "angles")
 
 _DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 _JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
@@ -96,8 +97,9 @@ def _triple(element, attr: str, default: str, where: str) -> tuple:
 
 def _rpy_matrix(rpy) -> sympy.Matrix:
     """URDF's fixed-axis roll, pitch, yaw: :math:`R_z(yaw) R_y(pitch) R_x(roll)`, exactly."""
-    r, p, y = rpy
-    cr, sr, cp, sp, cy, sy = sympy.cos(r), sympy.sin(r), sympy.cos(p), sympy.sin(p), sympy.cos(y), sympy.sin(y)
+    from symclosure.model.quantities import cos_sin
+
+    (cr, sr), (cp, sp), (cy, sy) = (cos_sin(a) for a in rpy)
     Rz = sympy.Matrix([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
     Ry = sympy.Matrix([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
     Rx = sympy.Matrix([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
@@ -172,8 +174,26 @@ def _parse_xml(text: str, path: str):
     return root
 
 
-def _read(text: str, path: str):
+def _rpy(element, where: str, angles: dict, used: set) -> tuple:
+    """An origin's rpy: exact decimal radians, or the side file's exact angle for that decimal text."""
+    text = element.get("rpy", "0 0 0") if element is not None else "0 0 0"
+    parts = text.split()
+    if len(parts) != 3:
+        raise InputError(f"{where}: rpy={text!r}; expected three decimal numbers")
+    out = []
+    for p in parts:
+        value = _decimal(p, f"{where}: rpy")
+        if p in angles:
+            used.add(p)
+            value = angles[p]
+        out.append(value)
+    return tuple(out)
+
+
+def _read(text: str, path: str, angles: dict | None = None, used: set | None = None):
     """The joints, links, collisions and transmissions of a URDF, numbers exact."""
+    angles = angles or {}
+    used = set() if used is None else used
     root = _parse_xml(text, path)
     links = {}
     for i, el in enumerate(root.findall("link")):
@@ -210,7 +230,7 @@ def _read(text: str, path: str):
             ends.append(sub.get("link"))
         origin = el.find("origin")
         xyz = _triple(origin, "xyz", "0 0 0", f"{where}: origin")
-        rpy = _triple(origin, "rpy", "0 0 0", f"{where}: origin")
+        rpy = _rpy(origin, f"{where}: origin", angles, used)
         axis = _triple(el.find("axis"), "xyz", "1 0 0", f"{where}: axis")
         mimic = None
         mel = el.find("mimic")
@@ -233,7 +253,7 @@ def _read(text: str, path: str):
             where = f"{path}: link {lname!r}: collision {k + 1}"
             origin = c.find("origin")
             xyz = _triple(origin, "xyz", "0 0 0", f"{where}: origin")
-            rpy = _triple(origin, "rpy", "0 0 0", f"{where}: origin")
+            rpy = _rpy(origin, f"{where}: origin", angles, used)
             g = c.find("geometry")
             shapes = [s for s in (g if g is not None else []) if isinstance(s.tag, str)]
             if len(shapes) != 1:
@@ -670,7 +690,7 @@ def _side(side, where: str) -> dict:
     if unknown:
         raise InputError(f"{where}: unknown key {unknown[0]!r}; expected one of {', '.join(SIDE_KEYS)} "
                          "(fingers and joints come from the URDF)")
-    for k in ("model", "object", "definitions", "transmission", "configuration", "hold"):
+    for k in ("model", "object", "definitions", "transmission", "configuration", "hold", "angles"):
         if k in side and not isinstance(side[k], dict):
             raise InputError(f"{where}: {k}: expected a table")
     for k in ("contacts", "fingers"):
@@ -695,10 +715,14 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
     ``mechanisms`` are ``--mechanism`` texts (:func:`parse_mechanism`).
     """
     side = _side(side, side_path)
-    robot, links, joints, collisions, transmissions = _read(text, path)
+    angles = _angles(side.get("angles", {}), side_path)
+    used: set = set()
+    robot, links, joints, collisions, transmissions = _read(text, path, angles, used)
+    notes: list[str] = [f"{path}: rpy {t} read as the exact angle {side['angles'][t]} (the side file's angles)"
+                        for t in angles if t in used]
+    notes += [f"{side_path}: angles: {t!r} does not occur in an rpy of {path}; unused" for t in angles if t not in used]
     joints = _hold(joints, side.get("hold", {}), transmissions, side_path, path)
     frames = _Frames(path, links, joints, side.get("palm"))
-    notes: list[str] = []
     names, tips = {}, {}
     for i, f in enumerate(side.get("fingers", [])):
         fw = f"{side_path}: fingers[{i}]"
@@ -797,6 +821,22 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
         data["configuration"] = side["configuration"]
         _check_mimic_positions(joints, side["configuration"], side_path)
     return data, notes
+
+
+def _angles(table: dict, where: str) -> dict:
+    """The side file's ``angles = { "1.5708" = "90 deg" }``: decimal rpy texts declared to mean exact angles."""
+    from symclosure.model.quantities import angle
+
+    out = {}
+    for text, value in table.items():
+        aw = f"{where}: angles.{_key(text)}"
+        if not _DECIMAL.match(text):
+            raise InputError(f"{aw}: the key is the decimal text of an rpy angle as the URDF writes it, e.g. "
+                             "\"1.5708\"")
+        if isinstance(value, bool) or not isinstance(value, str):
+            raise InputError(f"{aw}: expected an exact angle such as \"90 deg\", \"pi/2\" or \"tan_half:1/2\"")
+        out[text] = angle(value, aw)
+    return out
 
 
 def _hold(joints: dict, hold: dict, transmissions, where: str, path: str) -> dict:

@@ -669,3 +669,20 @@ def test_transmission_reductions_multiply_and_side_actuators_replace():
     m = _load(data)
     K, L = m.matrix.K, m.matrix.L
     assert K.tolist() == [[0, -1]] and L.tolist() == [[3, 1], [-3, -1]]  # the locked actuator: 3 a' + b' = 0
+
+
+def test_side_file_angles_declare_what_a_decimal_rpy_means():
+    """rpy = "1.5708 0 0" is 3927/2500 rad, not pi/2; the side file may declare it 90 degrees, and the note says so."""
+    text = _finger(first='<origin xyz="0 0 0" rpy="1.5708 0 0"/>')
+    data, notes = urdf_to_model(text, "one.urdf", SIDE_ONE)
+    assert data["fingers"][0]["base"]["rotation"] == {"x": "3927/2500"}  # exact, transcendental cosine
+    side = {**SIDE_ONE, "angles": {"1.5708": "90 deg", "0.7854": "tan_half:1/2"}}
+    data, notes = urdf_to_model(text, "one.urdf", side, side_path="side.toml")
+    assert data["fingers"][0]["base"]["rotation"] == {"x": "90 deg"}
+    assert data["fingers"][0]["base"]["position"] == ["0", "0", "0"]
+    assert notes == ["one.urdf: rpy 1.5708 read as the exact angle 90 deg (the side file's angles)",
+                     "side.toml: angles: '0.7854' does not occur in an rpy of one.urdf; unused"]
+    _refused(text, "side.toml: angles.pi: the key is the decimal text", side={**SIDE_ONE, "angles": {"pi": "90 deg"}},
+             side_path="side.toml")
+    _refused(text, "side.toml: angles.\"1.5708\": expected an exact angle",
+             side={**SIDE_ONE, "angles": {"1.5708": 90}}, side_path="side.toml")
