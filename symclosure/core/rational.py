@@ -100,10 +100,10 @@ def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], lis
     return [E[k] for k in B], J
 
 
-def _candidates(values: np.ndarray, scale=None) -> list[list[Fraction]]:
-    """The distinct roundings of ``values`` at each of ``_BITS`` (each divided by ``scale``), short first."""
+def _candidates(values: np.ndarray, scale=None, bits_list=_BITS) -> list[list[Fraction]]:
+    """The distinct roundings of ``values`` at each of ``bits_list`` (each divided by ``scale``), short first."""
     out = []
-    for bits in _BITS:
+    for bits in bits_list:
         vals = _round(values, bits)
         if vals is None:
             continue
@@ -114,15 +114,26 @@ def _candidates(values: np.ndarray, scale=None) -> list[list[Fraction]]:
     return out
 
 
-def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict | None:
+def _in_two_rounds(complete):
+    """Try the shortest rounding alone (most proposals pass it: small systems stay fast), then the rest at once."""
+
+    def both(*args, **kw):
+        return complete(*args, bits_list=_BITS[:1], **kw) or complete(*args, bits_list=_BITS[1:], **kw)
+
+    both.__doc__ = complete.__doc__
+    return both
+
+
+@_in_two_rounds
+def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m, bits_list=_BITS) -> dict | None:
     """Weights on E: proposed (rounded, > 0) on E - B, solved exactly on B; None unless all > 0.
 
     Short rationals are tried first, for readable certificates; then the floats'
     exact values, so that no small proposed weight is flushed to 0. One exact
-    solve (FLINT) serves every rounding: one right-hand side each.
+    solve (FLINT) serves every rounding of a round: one right-hand side each.
     """
     # Weights proposed for the scaled rows M_i / m_i are y_i / m_i for M (exactly).
-    cands = [c for c in _candidates(proposed[others], [m[i] for i in others]) if all(x > 0 for x in c)] if others else []
+    cands = [c for c in _candidates(proposed[others], [m[i] for i in others], bits_list) if all(x > 0 for x in c)] if others else []
     if not B:
         return dict(zip(others, cands[0])) if cands else None
     if not cands:  # lambda_B^T M_B = 0 with M_BJ nonsingular forces lambda_B = 0
@@ -138,11 +149,12 @@ def _complete_weights(M, B, J, block, others, proposed: np.ndarray, m) -> dict |
     return None
 
 
-def _complete_motion(M, B, J, block, rest, proposed: np.ndarray, g: int) -> Vector | None:
+@_in_two_rounds
+def _complete_motion(M, B, J, block, rest, proposed: np.ndarray, g: int, bits_list=_BITS) -> Vector | None:
     """A motion: proposed (rounded) off J, solved exactly on J so that M_E w = 0;
     None unless M_i w > 0 on every row off E. Short rationals are tried first, then the floats' exact values."""
     free = [j for j in range(g) if j not in J]
-    cands = _candidates(proposed[free]) if free else [[]]
+    cands = _candidates(proposed[free], None, bits_list) if free else [[]]
     if not cands:
         return None
     W = flint.fmpq_mat(g, len(cands))
@@ -305,6 +317,24 @@ def rational_pieces(matrix, g: int, method: str = "auto"):
     return verdict, E, weights, motion, basis_rows, free_cone, used
 
 
+def _rays_on_a_line(a: list[Fraction]) -> list[Vector]:
+    """The rays of ``{c in R : a_i c >= 0 for all i}`` modulo its lineality, as cdd gives them.
+
+    >>> _rays_on_a_line([Fraction(2), Fraction(0)]), _rays_on_a_line([Fraction(-1)]), _rays_on_a_line([Fraction(0)])
+    ([(Fraction(1, 1),)], [(Fraction(-1, 1),)], [])
+    >>> _rays_on_a_line([Fraction(1), Fraction(-1)])
+    []
+    """
+    up, down = all(x >= 0 for x in a), all(x <= 0 for x in a)
+    if up and down:  # every a_i = 0: a line (lineality), no ray
+        return []
+    if up:
+        return [(Fraction(1),)]
+    if down:
+        return [(Fraction(-1),)]
+    return []  # {0}
+
+
 def _free_cone(M, g: int, E, lineality: list[Vector]) -> FreeCone:
     """C = {w : M_E w = 0, M_rest w >= 0} through the reduced cone on ker M_E."""
     rest = [i for i in range(len(M)) if i not in E]
@@ -312,8 +342,11 @@ def _free_cone(M, g: int, E, lineality: list[Vector]) -> FreeCone:
     if not rest:
         return FreeCone(lineality=tuple(lineality), rays=())
     reduced = [[_dot(M[i], z) for z in Z] for i in rest]
-    from symclosure.core import cone  # cdd.gmp: loaded only when needed (start-up, issue 10)
+    if len(Z) == 1:  # a half-line, a line or {0}: no double description (and no child process) needed
+        rays = _rays_on_a_line([a for (a,) in reduced])
+    else:
+        from symclosure.core import cone  # cdd.gmp: loaded only when needed (start-up, issue 10)
 
-    _lin, rays = cone.cone_generators(reduced, len(Z))
+        _lin, rays = cone.cone_generators(reduced, len(Z))
     back = [linalg.primitive([sum((c * z[j] for c, z in zip(ray, Z)), Fraction(0)) for j in range(g)]) for ray in rays]
     return FreeCone(lineality=tuple(lineality), rays=tuple(back))
