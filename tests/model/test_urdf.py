@@ -686,3 +686,14 @@ def test_side_file_angles_declare_what_a_decimal_rpy_means():
              side_path="side.toml")
     _refused(text, "side.toml: angles.\"1.5708\": expected an exact angle",
              side={**SIDE_ONE, "angles": {"1.5708": 90}}, side_path="side.toml")
+
+
+def test_ros_style_barrett_like_urdf_with_declared_angles_gives_the_hand_written_model():
+    """rpy = "1.5708 0 2.2143" with axes along z: the side file's angles make it R_z(2 atan 2) R_x(90 deg) exactly."""
+    text, model, notes = import_urdf(DATA / "barrett_like_ros.urdf", DATA / "barrett_like_ros_side.toml",
+                                     BARRETT_FLAGS)
+    M, verdict = _same_model(model, load(ROOT / "derivations" / "barrett_like.toml"))
+    assert verdict.value == "not-form-closed"
+    assert sum("read as the exact angle" in n for n in notes) == 3
+    assert sum("a mesh, skipped" in n for n in notes) == 6  # the phalanges' meshes; the palm's is a palm collision
+    assert 'rotation = { z = "tan_half:2", x = "90 deg" }' in text
