@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import decimal
 import io
+import logging
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -66,6 +67,7 @@ MAX_URDF_JOINTS = 200
 SIDE_KEYS = ("model", "object", "definitions", "contacts", "transmission", "configuration", "palm", "fingers", "hold",
              "angles")
 
+_log = logging.getLogger(__name__)
 _DECIMAL = re.compile(r"^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$")
 _JOINT_TYPES = ("revolute", "continuous", "prismatic", "fixed")
 _POSE_NAMES = ("u_x", "u_y", "u_z", "psi_x", "psi_y", "psi_z")
@@ -195,6 +197,7 @@ def _read(text: str, path: str, angles: dict | None = None, used: set | None = N
     angles = angles or {}
     used = set() if used is None else used
     root = _parse_xml(text, path)
+    _log.info("%s: reading links, joints, collisions and transmissions, numbers exact", path)
     links = {}
     for i, el in enumerate(root.findall("link")):
         name = el.get("name")
@@ -305,8 +308,8 @@ def _read(text: str, path: str, angles: dict | None = None, used: set | None = N
 def _cross_check(path: str, root, joints: dict, links: dict) -> None:
     """yourdfpy reads the same file: its structure must agree with the exact reading."""
     from lxml import etree
-    import logging
 
+    _log.info("%s: reading the structure with yourdfpy", path)
     import yourdfpy
 
     data = etree.tostring(root)
@@ -753,6 +756,7 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
                          "contact is given in the side file by its point and normal)")
     fingers = []
     for i, j in enumerate(firsts):
+        _log.info("%s: finger %s from joint %s", path, names.get(j.name, f"f{i + 1}"), j.name)
         fingers.append(_finger(path, frames, j, names.get(j.name, f"f{i + 1}"), tips.get(j.name), notes, collisions))
     unused = set(names) | set(tips)
     unused -= {j.name for j in firsts}
@@ -999,6 +1003,7 @@ def import_urdf(urdf_path, side_path=None, mechanisms=(), output: str | None = N
               "Every number is exact: the URDF's decimal text (and its rpy angles, in radians) read as fractions.")
     toml_text = model_toml(data, header, notes)
     label = f"{sources} (imported)"
+    _log.info("%s: loading the written model back (the model file's checks)", label)
     try:
         model = loads(toml_text, output or label)
     except InputError as exc:

@@ -697,3 +697,13 @@ def test_ros_style_barrett_like_urdf_with_declared_angles_gives_the_hand_written
     assert sum("read as the exact angle" in n for n in notes) == 3
     assert sum("a mesh, skipped" in n for n in notes) == 6  # the phalanges' meshes; the palm's is a palm collision
     assert 'rotation = { z = "tan_half:2", x = "90 deg" }' in text
+
+
+def test_steps_are_logged(caplog):
+    import logging
+
+    with caplog.at_level(logging.INFO, logger="symclosure.model.urdf"):
+        urdf_to_model(_finger(), "one.urdf", SIDE_ONE)
+    steps = [r.getMessage() for r in caplog.records if r.name == "symclosure.model.urdf"]
+    assert steps == ["one.urdf: reading links, joints, collisions and transmissions, numbers exact",
+                     "one.urdf: reading the structure with yourdfpy", "one.urdf: finger f1 from joint a"]
