@@ -13,7 +13,9 @@ Each value is exact and proved optimal by a primal and a dual solution with the
 same objective. HiGHS proposes an optimal basis; the vertex and the dual on it are
 rebuilt exactly (FLINT) and checked; if that fails, cdd.gmp's exact LP (in an
 isolated child, as :mod:`symclosure.core.cone` runs it) solves the primal and the
-dual. :mod:`symclosure.verify.margin` then re-checks the JSON form independently.
+dual. For algebraic M the basis is solved over the entries' number field and its
+signs proved by :mod:`symclosure.exact.sign`. :mod:`symclosure.verify.margin` then
+re-checks the JSON form independently.
 docs/margins.rst explains the measure.
 
 >>> m = certified_margin([[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]], "form-closed")  # eq. 41
@@ -105,10 +107,10 @@ class Margin:
         """The JSON form read by :func:`symclosure.verify.margin.check_margin` (numbers as strings)."""
 
         def conv(part):
-            return {k: (format_number(v) if isinstance(v, Fraction) else [format_number(x) for x in v])
+            return {k: ([format_number(x) for x in v] if isinstance(v, tuple) else format_number(v))
                     for k, v in part.items()}
 
-        return {
+        out = {
             "kind": "margin",
             "value": format_number(self.value),
             "verdict": self.verdict,
@@ -119,6 +121,9 @@ class Margin:
             "matrix": [[format_number(x) for x in row] for row in self.matrix],
             "method": self.method,
         }
+        if not all(isinstance(x, Fraction) for row in self.matrix for x in row):
+            out["field"] = "algebraic"  # entries and solutions are algebraic numbers written as sympy expressions
+        return out
 
 
 # -- a small exact LP layer: maximize c.x subject to rows a.x <= b ("le") or a.x = b ("eq"), x free --
@@ -313,7 +318,9 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
     Raises
     ------
     UnsupportedEntryError
-        For irrational M: "margin not computed for irrational M: ...".
+        "margin not computed for irrational M: ..." when M has a transcendental entry, or
+        when the proposed basis of an algebraic M cannot be proved optimal (no exact LP
+        over number fields to fall back on). Algebraic M is solved over its number field.
 
     >>> certified_margin([[1, -1, 0], [-1, 0, 1], [0, 1, -1]], "undetermined").value  # eq. 47
     Fraction(0, 1)
@@ -325,21 +332,19 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
         matrix = exact_matrix(M)
     except UnsupportedEntryError:
         matrix = exact_matrix(M, irrational=True)
-    if not is_rational_matrix(matrix):
-        raise UnsupportedEntryError(
-            "margin not computed for irrational M: the optimum of the margin LP on an irrational matrix is an "
-            "algebraic number over the entries' field, and symclosure has no exact LP over such fields; "
-            "certify the verdict with symclosure.certify, or give a rational M (docs/margins.rst)"
-        )
-    N = normalised_rows(matrix)
+    rational = is_rational_matrix(matrix)
+    if rational:
+        N = normalised_rows(matrix)
+    else:
+        N = _algebraic_normalised(matrix)
     n, g = len(N), len(N[0])
     problem = WEIGHTS if name == Verdict.FORM_CLOSED.value else MOTION
-    if problem == WEIGHTS and (r := linalg.rank([list(row) for row in matrix], g)) < g:
+    if problem == WEIGHTS and (r := _rank(matrix, g, rational)) < g:
         raise InputError(f"verdict 'form-closed' given, but rank M = {r} < g = {g}: "
                          "the grasp is not form-closed at first order (eq. 37)")
     lp = margin_problem(N, problem)
     try:
-        x, z, used = _solve(lp, method)
+        x, z, used = _solve(lp, method) if rational else _solve_algebraic(lp)
     except ArithmeticError as exc:
         if problem == MOTION:  # always feasible and bounded: a failure is a bug
             raise
@@ -349,21 +354,21 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
         w, t = x[:g], x[g]
         primal, dual = {"motion": w, "t": t}, {"weights": z[:n]}
         value = -t
-        if name == Verdict.NOT_FORM_CLOSED.value and not t > 0:
+        if name == Verdict.NOT_FORM_CLOSED.value and not _sgn(t) > 0:
             raise InputError("verdict 'not-form-closed' given, but no motion is strict on every row: "
                              "the strict motion problem's optimum is 0 (eq. 36)")
-        if name == Verdict.UNDETERMINED.value and t != 0:
+        if name == Verdict.UNDETERMINED.value and _sgn(t) != 0:
             raise InputError(f"verdict 'undetermined' given, but the motion {[format_number(v) for v in w]} "
                              "is strict on every row: the grasp is not form-closed (eq. 36)")
-        if name == Verdict.UNDETERMINED.value and all(v > 0 for v in z[:n]) and linalg.rank(
-                [list(row) for row in matrix], g) == g:  # y / ||M_i|| > 0 with y^T N = 0, and rank g: eq. 37
+        if name == Verdict.UNDETERMINED.value and all(_sgn(v) > 0 for v in z[:n]) and _rank(
+                matrix, g, rational) == g:  # y / ||M_i|| > 0 with y^T N = 0, and rank g: eq. 37
             raise InputError("verdict 'undetermined' given, but the dual weights are positive on every row and "
                              f"rank M = g = {g}: the grasp is form-closed (eq. 37)")
     else:
         lam, t = x[:n], x[n]
         primal, dual = {"weights": lam, "t": t}, {"motion": z[:g], "s": z[g]}
         value = t
-        if not t > 0:
+        if not _sgn(t) > 0:
             raise InputError("verdict 'form-closed' given, but no weights are positive on every row (eq. 37)")
     result = Margin(value=value, verdict=name, problem=problem, primal=primal, dual=dual, matrix=matrix, method=used)
     if verify:
@@ -375,3 +380,92 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
                                    f"please report it with the matrix: {'; '.join(check.problems)}")
     return result
 
+
+# -- irrational (algebraic) M ----------------------------------------------------------------------
+
+#: Method label: the HiGHS basis solved over the entries' number field, signs by the sign oracle.
+_ALGEBRAIC = "HiGHS basis, solved exactly over the entries' number field, signs proved (symclosure.exact.sign)"
+
+
+def _sgn(v) -> int:
+    """The proved sign of an exact number (a Fraction, or an algebraic sympy number through THE oracle)."""
+    if isinstance(v, (Fraction, int)):
+        return (v > 0) - (v < 0)
+    from symclosure.exact.sign import sign
+
+    return sign(v, "margin")
+
+
+def _rank(matrix, g: int, rational: bool) -> int:
+    if rational:
+        return linalg.rank([list(row) for row in matrix], g)
+    from sympy.polys.matrices import DomainMatrix
+    import sympy
+
+    return DomainMatrix.from_Matrix(sympy.Matrix([[_sym(x) for x in row] for row in matrix]), extension=True).rank()
+
+
+def _sym(x):
+    import sympy
+
+    return sympy.Rational(x.numerator, x.denominator) if isinstance(x, (Fraction, int)) else x
+
+
+def _algebraic_normalised(matrix):
+    """Rows over their largest absolute entry, exactly (comparisons by the sign oracle); algebraic entries only."""
+    from symclosure.core.algebraic import analyse
+    from symclosure.exact.sign import tidy
+
+    info = analyse(matrix)
+    if not info.algebraic:
+        raise UnsupportedEntryError(f"margin not computed for irrational M: {info.why_not}; the margin LP is solved "
+                                    "exactly only over a number field (algebraic entries, docs/margins.rst)")
+    out = []
+    for row in matrix:
+        row = [_sym(x) for x in row]
+        best = None
+        for x in row:
+            if _sgn(x) == 0:
+                continue
+            if best is None or _sgn(x**2 - best**2) > 0:
+                best = x
+        norm = None if best is None else (best if _sgn(best) > 0 else -best)
+        out.append(tuple(row) if norm is None else tuple(tidy(x / norm) for x in row))
+    return tuple(out)
+
+
+def _solve_algebraic(lp: _LP):
+    """The HiGHS basis solved over the number field of the entries, then proved optimal with exact signs."""
+    import sympy
+    from sympy.polys.matrices import DomainMatrix
+
+    from symclosure.exact.sign import tidy
+
+    m, nv = len(lp.rows), len(lp.cost)
+    A = np.array([[float(sympy.N(_sym(a), 30)) for a in row] for row in lp.rows], dtype=float)
+    tight = _highs_basis(lp, A)
+    if tight is None:
+        raise UnsupportedEntryError("margin not computed for irrational M: HiGHS proposed no optimal basis, and "
+                                    "symclosure has no exact LP over number fields to fall back on")
+    full = sympy.Matrix([[_sym(a) for a in lp.rows[i]] + [_sym(lp.rhs[i])] for i in tight]
+                        + [[_sym(c) for c in lp.cost] + [0]])
+    D = DomainMatrix.from_Matrix(full, extension=True).to_field()
+    B = D.extract(list(range(nv)), list(range(nv)))
+    try:
+        xs = B.lu_solve(D.extract(list(range(nv)), [nv]))
+        zs = B.transpose().lu_solve(D.extract([nv], list(range(nv))).transpose())
+    except Exception as exc:  # a singular basis (sympy's NonInvertibleMatrixError and kin)
+        raise UnsupportedEntryError(f"margin not computed for irrational M: the proposed basis is singular ({exc})")
+    x = tuple(tidy(v) for v in xs.to_Matrix())
+    z = [sympy.Integer(0)] * m
+    for k, i in enumerate(tight):
+        z[i] = tidy(zs.to_Matrix()[k])
+    for i, (row, b, eq) in enumerate(zip(lp.rows, lp.rhs, lp.eq)):
+        if i in tight:
+            continue  # solved: a.x = b exactly
+        slack = tidy(_sym(b) - sum((_sym(a) * v for a, v in zip(row, x) if a != 0), sympy.Integer(0)))
+        if (_sgn(slack) != 0) if eq else (_sgn(slack) < 0):
+            raise UnsupportedEntryError("margin not computed for irrational M: the proposed basis is not feasible")
+    if any(_sgn(z[i]) < 0 for i in tight if not lp.eq[i]):
+        raise UnsupportedEntryError("margin not computed for irrational M: the proposed basis is not optimal")
+    return x, tuple(z), _ALGEBRAIC

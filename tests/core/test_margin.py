@@ -5,6 +5,7 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
+import sympy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import linprog
@@ -87,9 +88,39 @@ def test_a_wrong_verdict_is_refused_in_one_line(M, verdict, says):
     assert says in str(info.value) and "\n" not in str(info.value)
 
 
-def test_irrational_and_float_input():
-    with pytest.raises(UnsupportedEntryError, match="margin not computed for irrational M: "):
-        certified_margin([[0, 1], ["sqrt(2)", -1], [-1, 0]], "form-closed")
+S3 = "sqrt(3)/2"
+TRIPOD = [[1, 0], ["-1/2", S3], ["-1/2", "-" + S3]]  # three unit normals 120 degrees apart in the plane
+
+
+def test_algebraic_form_closed_by_hand():
+    # Normalised rows (1, 0), (-1/sqrt(3), 1), (-1/sqrt(3), -1). lambda^T N = 0: lambda_2 = lambda_3 and
+    # lambda_1 = 2 lambda_2 / sqrt(3) > lambda_2; with sum 1, lambda_2 = 1 / (2 + 2/sqrt(3)) = (3 - sqrt(3)) / 4.
+    m = certified_margin(TRIPOD, "form-closed")
+    assert sympy.simplify(m.value - (3 - sympy.sqrt(3)) / 4) == 0
+    assert m.to_json()["field"] == "algebraic" and "number field" in m.method
+    assert check_margin(json.loads(json.dumps(m.to_json()))).ok
+
+
+def test_algebraic_undetermined_and_not_form_closed():
+    eq55 = [[0, 1, 0], ["-sqrt(3)/2", "-1/2", 0], ["sqrt(3)/2", "-1/2", 0]]  # psi_z free: undetermined
+    assert certified_margin(eq55, "undetermined").value == 0
+    # (1, 0) and (sqrt(2), 1) normalise to (1, 0) and (1, 1/sqrt(2)): w = (1, 1) gives t = 1.
+    assert certified_margin([[1, 0], ["sqrt(2)", 1]], "not-form-closed").value == -1
+
+
+def test_algebraic_margin_agrees_with_a_float_lp():
+    m = certified_margin(TRIPOD, "form-closed")
+    N = [[float(sympy.sympify(x)) for x in row] for row in TRIPOD]
+    N = [[x / max(abs(y) for y in row) for x in row] for row in N]
+    res = linprog([0, 0, 0, -1], A_ub=[[-1, 0, 0, 1], [0, -1, 0, 1], [0, 0, -1, 1]], b_ub=[0, 0, 0],
+                  A_eq=[[N[0][0], N[1][0], N[2][0], 0], [N[0][1], N[1][1], N[2][1], 0], [1, 1, 1, 0]],
+                  b_eq=[0, 0, 1], bounds=[(None, None)] * 4)
+    assert abs(float(m.value) + res.fun) < 1e-9
+
+
+def test_refusals_of_entries():
+    with pytest.raises(UnsupportedEntryError, match="margin not computed for irrational M: .*not known to be algebraic"):
+        certified_margin([[1, 0], ["cos(7/10)", 1]], "not-form-closed")
     with pytest.raises(FloatInputError):
         certified_margin([[0.5, 1]], "not-form-closed")
     with pytest.raises(InputError, match="method"):

@@ -180,3 +180,44 @@ def test_changing_any_number_of_an_honest_report_is_caught_or_harmless(k, data):
     r = check_margin(report)
     if r.ok:  # then the proof still holds: recheck its claims by brute force on the changed report
         assert report["value"] == REPORTS[k]["value"]
+
+
+# Algebraic entries: the tripod of unit normals at 120 degrees, written by hand. Normalised rows (1, 0),
+# (-1/sqrt(3), 1), (-1/sqrt(3), -1); lambda = ((sqrt(3) - 1)/2, (3 - sqrt(3))/4, (3 - sqrt(3))/4), t = (3 - sqrt(3))/4;
+# dual w = ((sqrt(3) - 3)/4, 1/2), s = t: z = N w + s = ((sqrt(3) - 1)/2, ..., ...) >= 0 with sum 1.
+ALG = {
+    "kind": "margin", "field": "algebraic", "value": "3/4 - sqrt(3)/4", "verdict": "form-closed", "problem": "weights",
+    "matrix": [["1", "0"], ["-1/2", "sqrt(3)/2"], ["-1/2", "-sqrt(3)/2"]],
+    "primal": {"weights": ["-1/2 + sqrt(3)/2", "3/4 - sqrt(3)/4", "3/4 - sqrt(3)/4"], "t": "3/4 - sqrt(3)/4"},
+    "dual": {"motion": ["-3/4 + sqrt(3)/4", "1/2"], "s": "3/4 - sqrt(3)/4"},
+}
+
+
+def test_an_honest_algebraic_report_passes():
+    r = check_margin(ALG)
+    assert r.ok, r.problems
+    assert "algebraic entries" in r.checked[0]
+
+
+@pytest.mark.parametrize("path, value, says", [
+    (("value",), "1/4", "is not the proved optimum"),
+    (("primal", "t"), "1/4", "objectives differ"),
+    (("primal", "weights", 0), "sqrt(3)/2", "sum to"),
+    (("matrix", 1, 1), "sqrt(2)/2", "not zero"),
+    (("dual", "s"), "sqrt(3)/4", "sums to"),
+    (("primal", "weights", 0), "cos(1)", "not an algebraic number"),
+    (("primal", "weights", 0), "exp(1)", "unknown name"),
+    (("primal", "weights", 0), "sqrt(-3)", "not evidently real"),
+    (("primal", "weights", 0), "2**(1/1000)", "not an algebraic number of degree at most"),
+    (("field",), "complex", "expected 'rational'"),
+])
+def test_forged_algebraic_reports_fail(path, value, says):
+    r = check_margin(_forged(ALG, path, value))
+    assert not r.ok and says in r.problems[0] and "\n" not in r.problems[0], r.problems
+
+
+def test_irrational_entries_without_the_algebraic_field_are_refused():
+    report = copy.deepcopy(ALG)
+    del report["field"]
+    r = check_margin(report)
+    assert not r.ok and "not an exact rational" in r.problems[0]
