@@ -243,7 +243,7 @@ _PRIME = (1 << 61) - 1  # a Mersenne prime: ranks mod p (nmod_mat) are FLINT's f
 
 
 def basis_rows_of(M, g: int) -> tuple[int, ...]:
-    """g rows of M (rank g, integer rows) whose g x g submatrix is nonsingular: the first ones greedily.
+    """g rows of M (rank g, integer rows) whose g x g submatrix is nonsingular: the first ones greedily, mod p.
 
     The greedy choice is made modulo a 61-bit prime (FLINT's nmod_mat, about
     100x faster than the exact echelon form at 60 x 100): a submatrix that is

@@ -69,3 +69,17 @@ def test_cone_generators_are_checked():
     assert lin == [(F(0), F(0), F(1))] and rays == []
     lin, rays = cone.cone_generators([[1, 0], [0, 1]], 2)
     assert lin == [] and rays == [(F(1), F(0)), (F(0), F(1))]
+
+
+def test_a_one_dimensional_free_cone_needs_no_double_description_and_agrees_with_it():
+    import random
+
+    from symclosure.core import rational
+
+    rng = random.Random(8)
+    for _ in range(30):
+        a = [F(rng.randint(-2, 2)) for _ in range(rng.randint(1, 5))]
+        assert rational._rays_on_a_line(a) == cone.cone_generators([[x] for x in a], 1)[1], a
+    # eq. 47 plus a row on the free line's positive side: the ray (1, 1, 1) by both routes
+    r = rational.rational_pieces([[F(x) for x in row] for row in ([1, -1, 0], [-1, 0, 1], [2, 1, -3], [1, 1, 1])], 3)
+    assert r[0].value == "undetermined" and r[5].rays == ((F(1), F(1), F(1)),) and r[5].lineality == ()

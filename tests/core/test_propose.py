@@ -190,3 +190,35 @@ def test_without_highspy_scipy_linprog_proposes_the_same(monkeypatch):
     assert without.equalities == with_highspy.equalities == frozenset({0, 1, 2})
     assert A[3] @ without.motion > 1 - 1e-7 and np.allclose(A[:3] @ without.motion, 0)
     assert np.allclose(without.weights, with_highspy.weights) and np.allclose(without.weights[:3] @ A[:3], 0)
+
+
+def test_highs_reports_its_optimal_basis():
+    A = np.array([[1., -1, 0], [-1, 0, 1], [0, 1, -1], [1, 1, 1]])
+    p = propose_split(A)
+    cols, rows, upper = p.basis
+    assert len(cols) + len(rows) == 4  # one basic variable per row
+    assert all(0 <= j < 3 + 4 for j in cols | upper) and all(0 <= i < 4 for i in rows)
+    assert upper <= {3 + i for i in range(4)}  # only the t's have an upper bound
+
+
+def test_a_near_degenerate_system_skips_the_plain_proposal():
+    from benchmarks.systems import near_degenerate
+    from symclosure.core.rational import REDUCED
+
+    out = rational_pieces(near_degenerate(12, 16, F(1, 10**15), seed=2), 12)
+    assert out[0].value == "form-closed" and out[-1] == REDUCED
+
+
+def test_basis_rows_modulo_p_are_nonsingular_and_an_unlucky_prime_falls_back():
+    from symclosure.core.rational import basis_rows_of
+    from symclosure.exact.linalg import independent_rows, rank
+
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        M = [[int(x) for x in row] for row in rng.integers(-3, 4, size=(9, 5))]
+        if rank(M, 5) == 5:
+            B = basis_rows_of(M, 5)
+            assert list(B) == independent_rows(M, 5) and rank([M[i] for i in B], 5) == 5
+    p = (1 << 61) - 1
+    assert basis_rows_of([[p, 0], [0, 1], [1, 1]], 2) == (1, 2)  # row 0 vanishes mod p: another valid choice
+    assert basis_rows_of([[p, 0], [0, 1]], 2) == (0, 1)  # rank 1 mod p: the exact echelon form decides
