@@ -250,9 +250,24 @@ def _names(obj, key: str, count: int, where: str):
         raise _Refused(f"{where}: '{key}' must be a list of non-empty strings")
     if len(obj) != count:
         raise _Refused(f"{where}: '{key}' has {len(obj)} names for {count} {key} of M")
-    if len(set(obj)) != len(obj):
-        raise _Refused(f"{where}: '{key}' repeats a name")
+    _unique(obj, f"{where}: '{key}'", "names")
     return tuple(obj)
+
+
+# Deliberate twin of symclosure/order2/constraints.py unique_names (the same message, written independently).
+def _unique(names, where: str, what: str, field: str = "") -> None:
+    """Refuse a name given twice, naming the place of the second one.
+
+    >>> _unique(["a", "b", "a"], "m.json: 'columns'", "names")
+    Traceback (most recent call last):
+      ...
+    ValueError: m.json: 'columns'[2]: 'a' is given twice; names must be unique
+    """
+    seen = set()
+    for k, name in enumerate(names):
+        if name in seen:
+            raise _Refused(f"{where}[{k}]{field}: {echo(name)} is given twice; {what} must be unique")
+        seen.add(name)
 
 
 # Deliberate twin of symclosure/core/matrixfile.py _read_json: the same format, read independently.
@@ -395,8 +410,7 @@ def read_system(path) -> SystemFile | PlanarBodyFile:
     for k, v in enumerate(variables):
         if not isinstance(v, str) or not v.isidentifier() or v.startswith("_"):
             raise _Refused(f"{where}: system.variables[{k}] = {echo(v)}: expected a name (letters, digits, _)")
-    if len(set(variables)) != len(variables):
-        raise _Refused(f"{where}: system.variables repeats a name")
+    _unique(variables, f"{where}: system.variables", "variable names")
     defs = data.get("definitions", {})
     if not isinstance(defs, dict):
         raise _Refused(f"{where}: definitions: expected a table of name = \"expression\"")
@@ -417,8 +431,7 @@ def read_system(path) -> SystemFile | PlanarBodyFile:
         if not isinstance(rel, bool):
             raise _Refused(f"{where}: constraint[{i}].relative: expected true or false, got {echo(rel)}")
         relative.append(rel)
-    if len(set(names)) != len(names):
-        raise _Refused(f"{where}: constraint names must be unique")
+    _unique(names, f"{where}: constraint", "constraint names", ".name")
     at = _table(data.get("at", {}), f"{where}: at", set(variables))
     missing = [v for v in variables if v not in at]
     if missing:
