@@ -5,8 +5,11 @@ near-degenerate ones with margins 1e-9, 1e-12, 1e-15 as exact rationals (rows
 h_i + eps s_i w*, from benchmarks/systems.py, which the tests use too; verdict
 known by construction), of sizes 6x8, 15x20, 30x40 (default) and 60x100, 200x300 (--big).
 For each tool: time of one run and wrong verdicts. symclosure's certificates
-are re-verified by the independent verifier; cdd.gmp is given --cdd-limit
-seconds per system (in a child process) and counted as "timeout" beyond.
+are re-verified by the independent verifier; the exact peers, cdd.gmp's LP and
+PPL's MIP solver (pplpy, when installed: ``pip install pplpy``), are given
+--cdd-limit seconds per system (in a child process from g = 16 on, fork
+included in the time; in-process below) and counted as "timeout" beyond. "how" says what decided for symclosure: the
+plain float proposal, the reduced basis, the exact simplex, or cdd.gmp's LP.
 
 Run:  .venv/bin/python benchmarks/bench_peers.py [--big] [--seed 1] [--cdd-limit 20]
 
@@ -22,6 +25,13 @@ import time
 from fractions import Fraction as F
 
 import cdd.gmp as cdd
+
+try:  # pplpy is a benchmark peer only, not a dependency: pip install pplpy
+    import ppl  # noqa: F401
+
+    HAVE_PPL = True
+except ImportError:
+    HAVE_PPL = False
 
 from bench_certify import float_test
 from systems import near_degenerate, random_system  # random_system: bench_certify's systems, built faster
@@ -53,14 +63,48 @@ def cdd_verdict(M) -> str:
     return (Verdict.FORM_CLOSED if len(E) == n and rank(rows, g) == g else Verdict.UNDETERMINED).value
 
 
-def _cdd_worker(M, queue):
-    queue.put(cdd_verdict(M))
+def ppl_verdict(M) -> str:
+    """PPL's exact MIP solver (pplpy) on the same LP: max sum t, M w >= t, 0 <= t <= 1; rank decides."""
+    import ppl
+
+    rows = integer_rows(M)
+    n, g = len(rows), len(rows[0])
+    x = [ppl.Variable(k) for k in range(g + n)]
+    cs = ppl.Constraint_System()
+    for i, r in enumerate(rows):
+        e = ppl.Linear_Expression(0)
+        for j, a in enumerate(r):
+            if a:
+                e += a * x[j]
+        cs.insert(e - x[g + i] >= 0)
+        cs.insert(x[g + i] >= 0)
+        cs.insert(x[g + i] <= 1)
+    objective = ppl.Linear_Expression(0)
+    for i in range(n):
+        objective += x[g + i]
+    point = ppl.MIP_Problem(g + n, cs, objective, "maximization").optimizing_point()
+    E = [i for i in range(n) if point.coefficient(x[g + i]) == 0]
+    if not E:
+        return Verdict.NOT_FORM_CLOSED.value
+    return (Verdict.FORM_CLOSED if len(E) == n and rank(rows, g) == g else Verdict.UNDETERMINED).value
 
 
-def timed_cdd(M, limit: float):
+def _worker(solver, M, queue):
+    queue.put(solver(M))
+
+
+IN_PROCESS = 15  # systems with g <= this run their exact peers in-process: a fork costs more than they do
+
+
+def timed_cdd(M, limit: float, solver=None):
+    """(verdict, seconds) of an exact peer (in a child process for large M), or (None, limit) past the limit."""
+    solver = solver or cdd_verdict
+    if len(M[0]) <= IN_PROCESS:
+        t = time.perf_counter()
+        return solver(M), time.perf_counter() - t
     ctx = multiprocessing.get_context("fork")
     queue = ctx.Queue()
-    proc = ctx.Process(target=_cdd_worker, args=(M, queue))
+    proc = ctx.Process(target=_worker, args=(solver, M, queue))
     t = time.perf_counter()
     proc.start()
     proc.join(limit)
@@ -82,10 +126,10 @@ def cases(sizes, rng):
 
 def run(sizes, seed: int, limit: float) -> None:
     rng = random.Random(seed)
-    wrong = {"symclosure": 0, "cdd.gmp": 0, "float": 0}
-    timeouts = fallbacks = 0
-    print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'how':>8s} {'cdd.gmp s':>10s} {'float s':>8s}"
-          f" {'cdd/sym':>8s} {'sym/float':>9s}")
+    wrong = {"symclosure": 0, "cdd.gmp": 0, "ppl": 0, "float": 0}
+    timeouts = fallbacks = ppl_timeouts = 0
+    print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'how':>8s} {'cdd.gmp s':>10s} {'ppl s':>8s}"
+          f" {'float s':>8s} {'cdd/sym':>8s} {'ppl/sym':>8s} {'sym/float':>9s}")
     for name, M, kind in cases(sizes, rng):
         t = time.perf_counter()
         r = certify(M)
@@ -104,11 +148,21 @@ def run(sizes, seed: int, limit: float) -> None:
         else:
             wrong["cdd.gmp"] += vc != kind.value
             cdd_s = f"{tc:.3f}"
+        ppl_s, tp = "-", None
+        if HAVE_PPL:
+            vp, tp = timed_cdd(M, limit, ppl_verdict)
+            if vp is None:
+                ppl_timeouts += 1
+                ppl_s = f">{limit:.0f}"
+            else:
+                wrong["ppl"] += vp != kind.value
+                ppl_s = f"{tp:.3f}"
         how = HOW.get(r.method, r.method)
         fallbacks += how == "exactLP"
-        print(f"{name:34s} {r.verdict.value:16s} {ts:12.3f} {how:>8s} {cdd_s:>10s} {tf:8.3f}"
-              f" {tc / ts:8.1f} {ts / tf:9.1f}", flush=True)
-    print(f"wrong verdicts: {wrong}; cdd.gmp timeouts (> {limit:.0f} s): {timeouts}; "
+        ppl_ratio = f"{tp / ts:8.1f}" if tp is not None else f"{'-':>8s}"
+        print(f"{name:34s} {r.verdict.value:16s} {ts:12.3f} {how:>8s} {cdd_s:>10s} {ppl_s:>8s} {tf:8.3f}"
+              f" {tc / ts:8.1f} {ppl_ratio} {ts / tf:9.1f}", flush=True)
+    print(f"wrong verdicts: {wrong}; timeouts (> {limit:.0f} s): cdd.gmp {timeouts}, ppl {ppl_timeouts}; "
           f"symclosure needed cdd.gmp's exact LP (how = exactLP) {fallbacks} times")
 
 
