@@ -333,10 +333,14 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
     except UnsupportedEntryError:
         matrix = exact_matrix(M, irrational=True)
     rational = is_rational_matrix(matrix)
-    if rational:
-        N = normalised_rows(matrix)
-    else:
-        N = _algebraic_normalised(matrix)
+    if not rational:
+        return _checked(_algebraic_margin(matrix, name), verify)
+    N = normalised_rows(matrix)
+    return _checked(_margin(matrix, N, name, method, rational), verify)
+
+
+def _margin(matrix, N, name: str, method: str, rational: bool) -> Margin:
+    """The margin of normalised rows N (see :func:`certified_margin`), before the independent check."""
     n, g = len(N), len(N[0])
     problem = WEIGHTS if name == Verdict.FORM_CLOSED.value else MOTION
     if problem == WEIGHTS and (r := _rank(matrix, g, rational)) < g:
@@ -346,6 +350,8 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
     try:
         x, z, used = _solve(lp, method) if rational else _solve_algebraic(lp)
     except ArithmeticError as exc:
+        if not rational:  # a sign the oracle could not prove: reported by _algebraic_margin
+            raise
         if problem == MOTION:  # always feasible and bounded: a failure is a bug
             raise
         raise InputError("verdict 'form-closed' given, but the weights problem has no optimum: no weights "
@@ -370,7 +376,10 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
         value = t
         if not _sgn(t) > 0:
             raise InputError("verdict 'form-closed' given, but no weights are positive on every row (eq. 37)")
-    result = Margin(value=value, verdict=name, problem=problem, primal=primal, dual=dual, matrix=matrix, method=used)
+    return Margin(value=value, verdict=name, problem=problem, primal=primal, dual=dual, matrix=matrix, method=used)
+
+
+def _checked(result: Margin, verify: bool) -> Margin:
     if verify:
         from symclosure.verify.margin import check_margin
 
@@ -379,6 +388,20 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
             raise CertificateError("symclosure found a margin that fails its own independent check; this is a bug, "
                                    f"please report it with the matrix: {'; '.join(check.problems)}")
     return result
+
+
+def _algebraic_margin(matrix, name: str) -> Margin:
+    """The margin of algebraic M; any failure to prove it becomes one UnsupportedEntryError line."""
+    from symclosure.errors import SignUndecidable
+
+    try:
+        return _margin(matrix, _algebraic_normalised(matrix), name, "auto", False)
+    except (InputError, CertificateError):
+        raise
+    except SignUndecidable as exc:
+        raise UnsupportedEntryError(f"margin not computed for irrational M: a sign could not be proved ({exc})") from None
+    except Exception as exc:  # noqa: BLE001 - sympy's number-field machinery failing: no proof, so no margin
+        raise UnsupportedEntryError(f"margin not computed for irrational M: {type(exc).__name__}: {exc}") from None
 
 
 # -- irrational (algebraic) M ----------------------------------------------------------------------
