@@ -7,9 +7,11 @@ At each point the model's loops are solved and its contacts checked
 undetermined and the model's contacts are given by shapes, the second-order one
 (:func:`symclosure.order2.from_model.system_from_model`), unless ``order == 1``.
 The margin is :func:`symclosure.core.margin.certified_margin` where that module
-exists (None otherwise). The point's full report is a JSON object; its
-``digest`` is the SHA-256 of its canonical text (sorted keys, no spaces), so
-two sweeps agree on a point exactly when their digests do.
+exists (None otherwise). The point's full report is a JSON object (the model's file name,
+name and SHA-256, the point, the parameters and coordinates in force, the status,
+the first- and second-order reports and the margin); its ``digest`` is the
+SHA-256 of its canonical text (sorted keys, no spaces), so two sweeps agree on a
+point exactly when their digests do.
 
 Statuses: ``form-closed``, ``not-form-closed``, ``undetermined`` (the verdicts),
 ``undecided`` (not exact enough to decide: never a verdict), ``infeasible``.
@@ -120,12 +122,14 @@ def evaluate_point(spec: SweepSpec, i: int) -> tuple[dict, dict]:
     grid = spec.grid
     texts, values = grid.texts(i), grid.point(i)
     params = {**spec.parameters, **{n: texts[n] for n in grid.parameters if n in texts}}
-    report = {"point": texts, "parameters": dict(sorted(params.items())), "at": {},
+    report = {"model": {"file": spec.path.replace("\\", "/").rsplit("/", 1)[-1], "sha256": spec.model_sha256},
+              "point": texts, "parameters": dict(sorted(params.items())), "at": {},
               "status": None, "order": None, "path": None, "reason": "", "first_order": None,
               "second_order": None, "margin": None}
     margin = None
     try:
         model = model_for(spec, params)
+        report["model"]["name"] = model.name
         known = {**model.parameters, **{n: v for n, v in values.items() if n not in grid.parameters}}
         assignments = {n: _resolve(v, known, f"--at {n}") for n, v in spec.at.items()}
         assignments.update({n: t for n, t in texts.items() if n not in grid.parameters})

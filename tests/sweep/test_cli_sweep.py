@@ -17,7 +17,8 @@ def test_table_csv_parquet_reports_and_picture(tmp_path, capsys):
     csv, pq, rep, png = (tmp_path / n for n in ("t.csv", "t.parquet", "r.jsonl", "s.png"))
     assert main(["sweep", MODEL, "--vary", "u_x=-1/20..1/20:3", *FOLLOW, "--workers", "1", "-o", str(csv),
                  "--reports", str(rep), "--plot", str(png)]) == 0
-    out = capsys.readouterr().out
+    out, err = capsys.readouterr()
+    assert err == ""  # no progress bar when standard error is not a terminal
     assert "3 points (u_x=-1/20..1/20:3)" in out and "1 form-closed, 2 not-form-closed" in out
     df = pd.read_csv(csv, dtype=str)
     assert list(df["u_x"]) == ["-1/20", "0", "1/20"] and list(df["order"]) == ["1", "2", "1"]
@@ -87,3 +88,19 @@ def test_pictures_say_what_they_draw(tmp_path, capsys):
     text = grid.read_text()
     assert "form-closed (2; 2 at order 2)" in text and "not-form-closed (4)" in text
     assert "hatched: decided at order 2" in text and "width (parameter, model length units)" in text
+
+
+def test_a_progress_bar_on_a_terminal(monkeypatch):
+    import io
+    import sys
+
+    import symclosure
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    term = Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    symclosure.sweep(FIG3C, ["x_1=0..1:3"], progress=True)
+    assert "sweep" in term.getvalue() and "3/3" in term.getvalue()

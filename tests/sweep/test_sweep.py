@@ -36,7 +36,10 @@ def test_verdicts_order_two_and_digests(reference):
     assert list(df["status"]) == ["not-form-closed"] * 2 + ["form-closed"] + ["not-form-closed"] * 2
     assert list(df["order"]) == [1, 1, 2, 1, 1]  # eq. 47: undetermined at order 1, form-closed at order 2 (§V)
     assert df.loc[2, "margin"] == "0" and df.loc[2, "path"] == "rational"
-    assert df.loc[0, "path"] == "algebraic" and pd.isna(df.loc[0, "margin"])  # no exact margin LP over Q(sqrt)
+    assert df.loc[0, "path"] == "algebraic"
+    for row in df.itertuples():  # the signed margin (when the margin module gives one): < 0 exactly when not closed
+        if not pd.isna(row.margin):
+            assert (row.margin_float < 0) == (row.status == "not-form-closed"), row
     assert len(lines) == 5
     for row, line in zip(df.itertuples(), lines):
         rec = json.loads(line)
@@ -46,6 +49,8 @@ def test_verdicts_order_two_and_digests(reference):
     centre = json.loads(lines[2])["report"]
     assert centre["first_order"]["verdict"] == "undetermined" and centre["second_order"]["verdict"] == "form-closed"
     assert centre["at"] == {"u_x": "0", "x_1": "-1", "x_2": "1"}
+    assert centre["model"] == {"file": "fig3d_width.toml", "name": "Fig. 3d with a box of width 'width'",
+                               "sha256": hashlib.sha256(MODEL.read_bytes()).hexdigest()}
 
 
 def test_unreachable_points_are_infeasible_with_the_reason():
@@ -160,3 +165,34 @@ def test_an_unreachable_dask_scheduler_is_one_line():
     with pytest.raises(InputError, match=r"--dask tcp://127.0.0.1:9: cannot reach a Dask scheduler within 5 s"):
         symclosure.sweep(MODEL, [AXIS], at=FOLLOW, dask="tcp://127.0.0.1:9")
     assert time.monotonic() - t < 120  # generous: the machine is shared; the timeout itself is 5 s
+
+
+def test_dask_reruns_the_chunks_of_a_worker_that_dies(reference, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    import threading
+
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    client = distributed.Client(cluster)
+    killed = []
+
+    def kill_one_worker():
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and not list(tmp_path.glob("chunk-*.json")):
+            time.sleep(0.05)
+        victim = sorted(client.scheduler_info()["workers"])[0]
+        try:
+            client.run(os._exit, 1, workers=[victim])  # the worker process dies; its nanny starts another
+        except Exception:  # the connection to the dead worker breaks: that is the point
+            pass
+        killed.append(victim)
+
+    t = threading.Thread(target=kill_one_worker)
+    t.start()
+    try:
+        df = symclosure.sweep(MODEL, [AXIS], at=FOLLOW, dask=client, resume=tmp_path)
+    finally:
+        t.join()
+        client.close()
+        cluster.close()
+    assert killed
+    pd.testing.assert_frame_equal(df, reference[0])
