@@ -750,8 +750,9 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
     if not firsts:
         raise InputError(f"{path}: no moving joint on the palm {frames.palm!r}; expected fingers (revolute or "
                          "prismatic joints)")
+    obj_link = side.get("object", {}).get("link")
     for lk in frames.rigid(frames.palm):
-        if collisions.get(lk):
+        if collisions.get(lk) and lk != obj_link:
             notes.append(f"{path}: link {lk!r}: {len(collisions[lk])} collision(s) on the palm, not used (a palm "
                          "contact is given in the side file by its point and normal)")
     fingers = []
@@ -814,7 +815,7 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
     if "object" not in side or "contacts" not in side:
         raise InputError(f"{path}: a model needs the grasp's [object] and [[contacts]], which a URDF does not hold; "
                          "give them in a side file (--side FILE.toml, docs/urdf.rst)")
-    data["object"] = side["object"]
+    data["object"] = _object(side["object"], frames, collisions, path, side_path)
     if "definitions" in side:
         data["definitions"] = side["definitions"]
     data["fingers"] = fingers
@@ -825,6 +826,49 @@ def urdf_to_model(text: str, path: str, side: dict | None = None, mechanisms=(),
         data["configuration"] = side["configuration"]
         _check_mimic_positions(joints, side["configuration"], side_path)
     return data, notes
+
+
+def _object(table: dict, frames: _Frames, collisions: dict, path: str, where: str) -> dict:
+    """The side file's ``[object]``; with ``link = "NAME"``, its shape is that link's collision (palm frame)."""
+    if "link" not in table:
+        return table
+    out = {k: v for k, v in table.items() if k != "link"}
+    name = table["link"]
+    ow = f"{where}: object.link"
+    if "shape" in table:
+        raise InputError(f"{ow}: give the object's shape or its link, not both")
+    if not isinstance(name, str) or name not in frames.pose:
+        raise InputError(f"{ow}: {name!r} is not a <link> of {path} in the palm's tree")
+    if name not in frames.rigid(frames.palm):
+        raise InputError(f"{ow}: link {name!r} is not fixed to the palm {frames.palm!r}; the object's shape is "
+                         "given at its zero pose, rigidly placed in the palm frame")
+    cs = collisions.get(name, [])
+    if len(cs) != 1 or cs[0].kind == "mesh":
+        raise InputError(f"{ow}: link {name!r} has {len(cs)} collision(s); expected one box, cylinder or sphere")
+    c = cs[0]
+    cw = f"{path}: link {name!r}: collision 1"
+    RL, oL = frames.pose[name]
+    Rc = (RL * _rpy_matrix(c.rpy)).applyfunc(sympy.radsimp)
+    center = [_text(sympy.radsimp(v)) for v in oL + RL * sympy.Matrix(c.xyz)]
+    if c.kind == "sphere":
+        out["shape"] = {"kind": "sphere", "radius": _text(c.dims["radius"]), "center": center}
+    elif c.kind == "cylinder":
+        if not _vzero(Rc * sympy.Matrix([0, 0, 1]) - sympy.Matrix([0, 0, 1]), cw) and not _vzero(
+                Rc * sympy.Matrix([0, 0, 1]) + sympy.Matrix([0, 0, 1]), cw):
+            raise InputError(f"{cw}: the object's cylinder has its axis along the palm's z in symclosure; "
+                             "expected a collision origin that aligns it")
+        out["shape"] = {"kind": "cylinder", "radius": _text(c.dims["radius"]), "height": _text(c.dims["length"]),
+                        "center": center}
+    else:
+        size = []
+        for k in range(3):  # palm axis k in the box's axes: a signed unit vector
+            hits = [m for m in range(3) if not _zero(Rc[k, m], cw)]
+            if len(hits) != 1:
+                raise InputError(f"{cw}: the object's box is axis-aligned in symclosure; expected its edges along "
+                                 "the palm's axes")
+            size.append(_text(c.dims["size"][hits[0]]))
+        out["shape"] = {"kind": "box", "size": size, "center": center}
+    return out
 
 
 def _angles(table: dict, where: str) -> dict:

@@ -707,3 +707,30 @@ def test_steps_are_logged(caplog):
     steps = [r.getMessage() for r in caplog.records if r.name == "symclosure.model.urdf"]
     assert steps == ["one.urdf: reading links, joints, collisions and transmissions, numbers exact",
                      "one.urdf: reading the structure with yourdfpy", "one.urdf: finger f1 from joint a"]
+
+
+def test_the_object_shape_from_a_urdf_link(tmp_path, capsys):
+    """[object] link = "cube": the cube's collision box, fixed to the palm, is the object's shape (Fig. 3d's box)."""
+    import tomllib
+
+    fig3d = tomllib.loads((ROOT / "derivations" / "fig3d.toml").read_text())
+    side = {k: v for k, v in fig3d.items() if k != "fingers"}
+    side["object"] = {"motions": ["u_x"], "link": "cube"}
+    side["fingers"] = [{"joint": "x_1", "name": "jaw1"}, {"joint": "x_2", "name": "jaw2"}]
+    cube = ('<link name="cube"><collision><origin xyz="0 0 0.5"/><geometry><box size="2 2 1"/></geometry>'
+            '</collision></link><joint name="hold" type="fixed"><parent link="palm"/><child link="cube"/>'
+            '<origin xyz="0 0 -0.5"/></joint>')
+    text = FIG3D_URDF.replace("</robot>", cube + "</robot>")
+    data, notes = urdf_to_model(text, "jaws.urdf", side)
+    assert data["object"] == {"motions": ["u_x"], "shape": {"kind": "box", "size": ["2", "2", "1"],
+                                                            "center": ["0", "0", "0"]}}
+    assert not notes  # the cube's collision is the object, not a palm collision
+    m = _load(data)
+    ref = load(ROOT / "derivations" / "fig3d.toml")
+    assert m.matrix.at(m.configuration) == ref.matrix.at(ref.configuration)
+    _refused(text, "side.toml: object.link: 'nothing' is not a <link>", side={**side, "object": {
+        "motions": ["u_x"], "link": "nothing"}}, side_path="side.toml")
+    _refused(text.replace('<box size="2 2 1"/>', '<mesh filename="c.stl"/>'),
+             "side.toml: object.link: link 'cube' has 1 collision(s); expected one box", side=side, side_path="side.toml")
+    _refused(text.replace('<origin xyz="0 0 0.5"/>', '<origin xyz="0 0 0.5" rpy="0 0 0.5"/>'),
+             "link 'cube': collision 1: the object's box is axis-aligned", side=side)
