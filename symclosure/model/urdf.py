@@ -1001,7 +1001,10 @@ def model_toml(data: dict, header: str = "", notes=()) -> str:
     joints = ["a"]
     <BLANKLINE>
     """
-    lines = [f"# {h}" for h in header.splitlines()] + [f"# note: {n}" for n in notes]
+    def comment(text: str) -> str:  # a file name with a newline or a control character stays in its comment
+        return "".join(ch if ch.isprintable() else " " for ch in text)
+
+    lines = [f"# {comment(h)}" for h in header.splitlines()] + [f"# note: {comment(n)}" for n in notes]
     if lines:
         lines.append("")
 

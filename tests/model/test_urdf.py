@@ -482,7 +482,7 @@ def test_written_toml_reads_back_the_same_values():
     data = {"model": {"name": 'a "quoted"\\ name\nwith ünïcode\t\x01'},
             "object": {"motions": ["u_x"], "shape": {"kind": "box", "size": [decimal.Decimal("0.1"), 2]}},
             "contacts": [{"finger": "f1", "point": [sympy.Rational(1, 3), True]}]}
-    back = tomllib.loads(model_toml(data, "header line\nsecond", ["a note"]))
+    back = tomllib.loads(model_toml(data, "header line\nsecond", ["a note", "a file\nname\r\x7f"]))
     assert back["model"] == data["model"]
     assert back["object"]["shape"]["size"] == ["0.1", 2]
     assert back["contacts"] == [{"finger": "f1", "point": ["1/3", True]}]
