@@ -391,7 +391,7 @@ class _Frames:
         while link not in seen:
             seen.append(link)
             link = parent_of[link].parent
-        return seen[seen.index(link):] + [link]
+        return list(reversed(seen[seen.index(link):] + [link]))  # parent -> child
 
     def _walk(self, link, R, o):
         self.pose[link] = (R, o)

@@ -734,3 +734,23 @@ def test_the_object_shape_from_a_urdf_link(tmp_path, capsys):
              "side.toml: object.link: link 'cube' has 1 collision(s); expected one box", side=side, side_path="side.toml")
     _refused(text.replace('<origin xyz="0 0 0.5"/>', '<origin xyz="0 0 0.5" rpy="0 0 0.5"/>'),
              "link 'cube': collision 1: the object's box is axis-aligned", side=side)
+
+
+@pytest.mark.parametrize("text, match", [
+    (_finger().replace('<child link="p2"/>', '<child link="p9"/>'), "joint 'b': child link 'p9' is not a <link>"),
+    (_finger(more='<joint name="c" type="revolute"><parent link="p2"/><child link="palm"/></joint>'),
+     "the joints form a cycle (p1 -> p2 -> palm -> p1)"),
+    (_finger(types=("floating", "revolute")), "joint 'a': type 'floating' is not supported"),
+    (_finger(types=("revolute", "planar")), "joint 'b': type 'planar' is not supported"),
+    (_finger(more='<joint name="c" type="fixed"><parent link="palm"/><child link="p2"/></joint>'),
+     "link 'p2' is the child of joints 'b' and 'c': a closed loop"),
+])
+def test_cli_bad_urdf_exits_2_naming_the_file_and_the_element(tmp_path, capsys, text, match):
+    urdf = tmp_path / "hand.urdf"
+    urdf.write_text(text)
+    side = tmp_path / "side.toml"
+    side.write_text('[object]\nmotions = "planar"\n[[contacts]]\nfinger = "f1"\nphalanx = 1\nlocation = 1\n')
+    assert main(["import-urdf", str(urdf), "--side", str(side), "-o", str(tmp_path / "out.toml")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"symclosure: error: {urdf}: ") and err.count("\n") == 1 and match in err, err
+    assert not (tmp_path / "out.toml").exists()
