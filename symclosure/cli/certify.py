@@ -62,11 +62,12 @@ def _exact_text(value) -> str:
     return sympy.sstr(value)
 
 
-def load_model(path, at):
+def load_model(path, at, assignments: dict | None = None):
     """Read a hand model once and derive M: ``(model, configuration, sha256, M, columns, rows)``.
 
     ``configuration`` is the exact configuration used (the file's, updated by
-    ``at``), name -> text; ``sha256`` is the digest of the file's bytes.
+    ``at``, the ``--at`` strings, or by ``assignments``, name -> text, e.g. a
+    report's configuration); ``sha256`` is the digest of the file's bytes.
     """
     from symclosure.model.modelfile import loads, parse_assignments
 
@@ -74,7 +75,8 @@ def load_model(path, at):
     text = read_text(path, "a TOML model file")
     digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
     model = loads(text, str(path))
-    configuration = {k: _exact_text(v) for k, v in model.configuration_with(parse_assignments(at, "--at")).items()}
+    given = parse_assignments(at, "--at") if assignments is None else dict(assignments)
+    configuration = {k: _exact_text(v) for k, v in model.configuration_with(given).items()}
     _log.info("derive M (eq. 34) of %s at %s", model.name,
               ", ".join(f"{k} = {v}" for k, v in configuration.items()) or "no coordinates")
     try:
@@ -145,12 +147,11 @@ def run(args) -> int:
             entries = _file_entries(args.file, entries)
     if model is not None and result.decided and result.verdict.value == "undetermined":
         if model.grasp.pairings and not model.grasp.contacts:  # shapes give the constraint functions: order 2
-            from symclosure.model.modelfile import parse_assignments
             from symclosure.order2.from_model import system_from_model
             from symclosure.order2.second_order import certify_second_order, second_order_summary
 
             _log.info("first order is undetermined: order 2 from the model's shapes")
-            system = system_from_model(model, parse_assignments([f"{k}={v}" for k, v in configuration.items()]))
+            system = system_from_model(model, configuration)
             second = certify_second_order(system, order=args.series_order)
             _log.info("order 2: %s", getattr(getattr(second, "verdict", None), "value", "undecided"))
             if args.json:

@@ -192,7 +192,7 @@ def check_model(args, report) -> int:
             return 1
     embedded = isinstance(report, dict) and "M" in report
     conf = block["configuration"] if block is not None else {}
-    model, conf_used, digest, M, _, _ = load_model(path, [f"{k}={v}" for k, v in conf.items()])
+    model, conf_used, digest, M, _, _ = load_model(path, [], conf)
     derived = [[format_number(M[i, j]) for j in range(M.cols)] for i in range(M.rows)]
     at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
     result = check_report(report["M"] if embedded else derived, report)
@@ -242,7 +242,6 @@ def check_model(args, report) -> int:
 def _check_model_system(args, report) -> int:
     """``check ORDER2-REPORT --model MODEL``: the functions re-derived from the model's shapes, then the verifier."""
     from symclosure.cli.certify import load_model
-    from symclosure.model.modelfile import parse_assignments
     from symclosure.order2.from_model import system_from_model
     from symclosure.verify.fields import check_model as check_model_block
     from symclosure.verify.order2 import check_second_order_report
@@ -255,8 +254,8 @@ def _check_model_system(args, report) -> int:
             print(f"{where}: certificate FAILS: {problem}")
             return 1
     conf = block["configuration"] if block is not None else {}
-    model, conf_used, digest, _, _, _ = load_model(path, [f"{k}={v}" for k, v in conf.items()])
-    system = system_from_model(model, parse_assignments([f"{k}={v}" for k, v in conf_used.items()]))
+    model, conf_used, digest, _, _, _ = load_model(path, [], conf)
+    system = system_from_model(model, conf_used)
     rest = {k: v for k, v in report.items() if k != "model"}
     result = check_second_order_report(rest, system.to_json())
     at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
