@@ -16,9 +16,11 @@ intervals; radicals or ``CRootOf`` to show them). Then every open interval betwe
 consecutive roots is certified at a rational interior point, and every root r at r
 itself, :math:`M(r)` having algebraic entries (:func:`symclosure.certify`, whose
 verdicts the independent verifier has re-checked). Where that fails the answer at r
-is "cannot decide" with the reason; where a denominator vanishes, "undefined"; where
-the model refuses the configuration (a contact that does not touch), "infeasible",
-at the point named: feasibility itself is not bounded exactly.
+is "cannot decide" with the reason; where a denominator vanishes, "undefined". A
+model's own checks (contact gaps that must be 0, side conditions that must be >= 0,
+loop closures) are polynomials in x too: their roots join the candidates, so each
+check has one sign on every open interval, and where the model refuses the
+configuration the piece is "infeasible", with the first reason.
 
 Adjacent pieces with one verdict are merged, giving lines such as
 ``form-closed for x_1 in (-sqrt(2), 1/3]``. docs/margins.rst describes the method.
@@ -439,7 +441,7 @@ def parse_range(text: str, where: str = "--vary") -> tuple[str, Fraction, Fracti
 
 
 def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None,
-                      at_roots: bool = True) -> Boundaries:
+                      at_roots: bool = True, conditions=()) -> Boundaries:
     """The certified verdict of M(x) for every x in [low, high] (see the module docstring).
 
     Parameters
@@ -460,6 +462,11 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
         rebuilt in Q(r): each entry reduced modulo p (so an entry that
         vanishes at r is exactly 0), then r written by radicals (degree up to 4, when
         sympy's radical root is real and is proved to lie in r's isolating interval).
+    conditions : sequence of sympy expressions in x
+        What ``evaluate`` checks besides M (a model's contact gaps, which must be 0 or
+        >= 0, and loop closures): their numerators and denominators join the candidate
+        polynomials, so that each one has one sign on every open interval and the
+        interval's interior point decides feasibility for all of it.
     """
     from symclosure.exact.parse import parse_exact
 
@@ -474,7 +481,8 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
     evaluate = evaluate or _default_evaluate(M, x)
     rows, dens = _polynomial_rows(M, x)
     _r, _J, minors = _minors(rows, M.shape[1])
-    factors = _factors(minors + [_to_flint(d) for d in dens], x)
+    feasibility = _condition_polys(conditions, x)
+    factors = _factors(minors + [_to_flint(d) for d in dens] + feasibility, x)
     den_factors = {tuple(p.all_coeffs()) for p in _factors([_to_flint(d) for d in dens], x)}
     roots = []
     for p in factors:
@@ -552,6 +560,22 @@ def _reduced_at(M, x, r: _Root):
     return sympy.Matrix(M.shape[0], M.shape[1], out)
 
 
+def _condition_polys(conditions, x) -> list:
+    """Numerators and denominators (fmpq_poly) of the conditions that are not identically 0."""
+    out = []
+    for k, e in enumerate(conditions):
+        num, den = sympy.fraction(sympy.cancel(sympy.together(e)))
+        try:
+            pn, pd = sympy.Poly(num, x, domain="QQ"), sympy.Poly(den, x, domain="QQ")
+        except (sympy.PolynomialError, sympy.CoercionFailed, sympy.GeneratorsNeeded) as exc:
+            raise UnsupportedEntryError(
+                f"a contact or loop check of the model, {_clip(e)}, is not rational in {x} ({type(exc).__name__}); "
+                "exact boundaries need it rational, or the checks could change inside an interval") from None
+        if not pn.is_zero:
+            out += [_to_flint(pn), _to_flint(pd)]
+    return out
+
+
 def _sorted(roots: list[_Root]) -> list[_Root]:
     import functools
 
@@ -561,9 +585,9 @@ def _sorted(roots: list[_Root]) -> list[_Root]:
 def _merge(items) -> list[Piece]:
     out = []
     for lo, hi, lc, hc, v, where, why in items:
-        if out and out[-1].verdict == v and not why and not out[-1].why:
-            prev = out[-1]
-            out[-1] = Piece(prev.low, hi, prev.low_closed, hc, v, prev.where + tuple(where))
+        if out and out[-1].verdict == v and ((not why and not out[-1].why) or v == INFEASIBLE):
+            prev = out[-1]  # infeasible pieces merge too, keeping the first reason
+            out[-1] = Piece(prev.low, hi, prev.low_closed, hc, v, prev.where + tuple(where), prev.why)
         else:
             out.append(Piece(lo, hi, lc, hc, v, tuple(where), why))
     return out
@@ -618,7 +642,16 @@ def model_matrix_in(model, name: str, at=None, *, tan_half: bool = False):
     t = sympy.Symbol(f"tan_half_{name}", real=True) if angle else x
     vals[x] = _HalfTangent(t) if angle else x
     M = gm.evaluator.exact(vals)
-    checked = gm.check_evaluator is not None or bool(gm.closures)
+    conditions, labels = [], []
+    if gm.check_evaluator is not None:  # geometric contacts: each gap = 0, each side condition >= 0
+        E = gm.check_evaluator.exact(vals)
+        conditions += [E[i, 0] for i in range(E.rows)]
+        labels += list(gm.check_labels)
+    if gm.closures:  # loop closures: = 0
+        C = gm.closure_evaluator.exact(vals)
+        conditions += [C[i, 0] for i in range(C.rows)]
+        labels += [(cname, "eq", f"{cname} closes") for cname, _ in gm.closures]
+    conditions = [c for c in conditions if t in c.free_symbols] if conditions else []
 
     def evaluate(v):
         cfg = dict(config)
@@ -628,11 +661,19 @@ def model_matrix_in(model, name: str, at=None, *, tan_half: bool = False):
         if isinstance(v, sympy.Rational):
             cfg[name] = f"tan_half:{v}"
             return gm.at(cfg)
-        if checked:
-            raise UnsupportedEntryError(f"the model's contact or loop checks need a rational half-tangent of {name}")
-        return M.xreplace({t: v})  # the same M, no check depends on the angle
+        if labels:  # an irrational half-tangent: the same checks, on the expressions in t, exactly
+            from symclosure.exact.sign import sign
 
-    evaluate.checked = checked  # whether the model checks contacts or loops at each configuration
+            every = list(gm.check_evaluator.exact(vals)) if gm.check_evaluator is not None else []
+            every += list(gm.closure_evaluator.exact(vals)) if gm.closures else []
+            for (contact, kind, text), e in zip(labels, every):
+                sg = sign(e.xreplace({t: v}), f"contact {contact}: {text}")
+                if (kind == "eq" and sg != 0) or (kind == "ge" and sg < 0):
+                    raise InputError(f"contact {contact}: {text} fails at {name} = 2*atan({_show(v)})")
+        return M.xreplace({t: v})
+
+    evaluate.checked = bool(labels)  # whether the model checks contacts or loops at each configuration
+    evaluate.conditions = conditions
     return M, t, (f"tan({name}/2)" if angle else name), evaluate
 
 
@@ -645,7 +686,8 @@ def model_boundaries(model, name: str, low, high, at=None, *, tan_half: bool = F
     ``tan_half=True`` and [low, high] bounds its half-angle tangent.
     """
     M, t, shown, evaluate = model_matrix_in(model, name, at, tan_half=tan_half)
-    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate, at_roots=not evaluate.checked)
+    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate, at_roots=not evaluate.checked,
+                             conditions=evaluate.conditions)
 
 
 def boundary_curves(M, x, y) -> tuple[sympy.Poly, ...]:

@@ -315,3 +315,15 @@ def test_pieces_agree_with_certify_anywhere(top, right, points):
         if piece.verdict in ("cannot decide",):
             continue
         assert certify(M.xreplace({s: q})).verdict.value == piece.verdict
+
+
+def test_feasibility_is_bounded_exactly_too():
+    # Fig. 3d with the jaws at x_1 = -1, x_2 = 1 and the box 2 wide: the left contact's gap is u_x (by hand:
+    # the box's left face is at u_x - 1, the jaw at -1), so only u_x = 0 is a grasp (eq. 47/56: undetermined).
+    from pathlib import Path
+
+    b = model_boundaries(str(Path(__file__).parents[2] / "derivations" / "fig3d.toml"), "u_x", F(-1, 2), F(1, 2))
+    assert [(p.verdict, p.low, p.high, p.low_closed, p.high_closed) for p in b.pieces] == [
+        ("infeasible", F(-1, 2), 0, True, False), ("undetermined", 0, 0, True, True),
+        ("infeasible", 0, F(1, 2), False, True)]
+    assert "penetrates" in b.pieces[0].why and "does not touch" in b.pieces[2].why
