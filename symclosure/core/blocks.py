@@ -15,7 +15,7 @@ from math import lcm
 
 import flint
 
-__all__ = ["fmpq", "fraction", "integer_matrix", "solve_columns", "submatrix"]
+__all__ = ["fmpq", "fraction", "integer_matrix", "kernel", "rank", "solve_columns", "submatrix"]
 
 
 def fmpq(x) -> flint.fmpq:
@@ -100,3 +100,31 @@ def solve_columns(A: flint.fmpz_mat, rhs: flint.fmpq_mat) -> flint.fmpq_mat:
     if all(d == 1 for d in dens):
         return X
     return flint.fmpq_mat(k, c, [X[i, j] / dens[j] for i in range(k) for j in range(c)])
+
+
+def rank(rows, ncols: int) -> int:
+    """The rank of integer rows (as :func:`symclosure.exact.linalg.rank`, without its scan for fractions).
+
+    >>> rank([[1, 2], [2, 4]], 2), rank([], 3)
+    (1, 0)
+    """
+    rows = list(rows)
+    return integer_matrix(rows, ncols).rank() if rows else 0
+
+
+def kernel(rows, ncols: int) -> list[tuple[Fraction, ...]]:
+    """A basis of ``{x : A x = 0}`` for integer rows, as primitive integer vectors.
+
+    The same basis as :func:`symclosure.exact.linalg.kernel` (FLINT's nullspace of
+    the same matrix), without its scan for fractions.
+
+    >>> kernel([[1, -1, 0], [-1, 0, 1]], 3)
+    [(Fraction(1, 1), Fraction(1, 1), Fraction(1, 1))]
+    """
+    from symclosure.exact import linalg
+
+    rows = list(rows)
+    if not rows:
+        return linalg.kernel([], ncols)
+    basis, nullity = integer_matrix(rows, ncols).nullspace()
+    return [linalg.primitive([int(basis[i, j]) for i in range(ncols)]) for j in range(nullity)]

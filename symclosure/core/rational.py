@@ -30,6 +30,7 @@ from math import lcm
 import flint
 import numpy as np
 
+from symclosure.core import blocks
 from symclosure.core.blocks import fmpq, fraction, integer_matrix, solve_columns, submatrix
 from symclosure.exact import linalg
 from symclosure.core.certificate import FreeCone, Verdict
@@ -90,11 +91,11 @@ def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], lis
     if not E:
         return [], []
     rows = [M[i] for i in E]
-    r = linalg.rank(rows, g)
+    r = blocks.rank(rows, g)
     if r:
         B = sorted(E[k] for k in pivot_rows(A[E], r))
         J = sorted(pivot_columns(A[B], r))
-        if linalg.rank([[M[i][j] for j in J] for i in B], r) == r:
+        if blocks.rank([[M[i][j] for j in J] for i in B], r) == r:
             return B, J
     B, J = linalg.pivot_basis(rows, g)
     return [E[k] for k in B], J
@@ -114,11 +115,20 @@ def _candidates(values: np.ndarray, scale=None, bits_list=_BITS) -> list[list[Fr
     return out
 
 
-def _in_two_rounds(complete):
-    """Try the shortest rounding alone (most proposals pass it: small systems stay fast), then the rest at once."""
+_LARGE = 60  # blocks beyond this size try only the floats' exact values after the shortest rounding
 
-    def both(*args, **kw):
-        return complete(*args, bits_list=_BITS[:1], **kw) or complete(*args, bits_list=_BITS[1:], **kw)
+
+def _in_two_rounds(complete):
+    """Try the shortest rounding alone (most proposals pass it: small systems stay fast), then the rest at once.
+
+    For blocks larger than ``_LARGE`` the second round is the floats' exact
+    values alone: each right-hand side costs a second at 200 x 300, and no one
+    reads a 200-entry certificate for its short rationals.
+    """
+
+    def both(M, B, *args, **kw):
+        rest = _BITS[1:] if len(B) <= _LARGE else _BITS[-1:]
+        return complete(M, B, *args, bits_list=_BITS[:1], **kw) or complete(M, B, *args, bits_list=rest, **kw)
 
     both.__doc__ = complete.__doc__
     return both
@@ -305,7 +315,7 @@ def rational_pieces(matrix, g: int, method: str = "auto"):
     if not E:
         verdict = Verdict.NOT_FORM_CLOSED
     else:
-        lineality = [_line(v) for v in linalg.kernel(matrix, g)]
+        lineality = [_line(v) for v in blocks.kernel(matrix, g)]
         if len(E) == n and not lineality:
             verdict = Verdict.FORM_CLOSED
             basis_rows = basis_rows_of(matrix, g)
@@ -338,7 +348,7 @@ def _rays_on_a_line(a: list[Fraction]) -> list[Vector]:
 def _free_cone(M, g: int, E, lineality: list[Vector]) -> FreeCone:
     """C = {w : M_E w = 0, M_rest w >= 0} through the reduced cone on ker M_E."""
     rest = [i for i in range(len(M)) if i not in E]
-    Z = linalg.kernel([M[i] for i in sorted(E)], g)
+    Z = blocks.kernel([M[i] for i in sorted(E)], g)
     if not rest:
         return FreeCone(lineality=tuple(lineality), rays=())
     reduced = [[_dot(M[i], z) for z in Z] for i in rest]
