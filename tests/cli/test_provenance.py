@@ -195,3 +195,25 @@ def test_order2_human_output_shows_configuration_and_m(capsys):
     assert status == 0
     assert "configuration: u_x = 0, x_1 = -1, x_2 = 1" in out
     assert "M (eq. 34): 3 rows over (u_x, x_1, x_2)" in out and "( 0, 5/8, -5/8)   unidirectional actuator" in out
+
+
+def test_irrational_model_report_rechecks_with_its_model(tmp_path, capsys):
+    fig4 = str(DERIVATIONS / "fig4.toml")
+    status, out, _ = _run(capsys, "certify", fig4, "--at", "theta_1_1=30deg", "--json")
+    report = json.loads(out)
+    assert status == 0 and report["path"] != "rational"
+    assert report["model"]["configuration"]["theta_1_1"] == "30deg"
+    assert "sqrt(3)/2" in report["M"][0]
+    path = _write(tmp_path, report)
+    status, out, _ = _run(capsys, "check", path, "--model", fig4)
+    assert status == 0 and "at theta_1_1 = 30deg, " in out and "equal to the report's M" in out
+    report["model"]["configuration"]["theta_1_1"] = "90 deg"  # another configuration: another M
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--model", fig4)
+    assert status == 1 and "NOT the report's M" in out
+
+
+def test_order2_report_with_other_functions_fails_against_the_model(fig3d_order2_report, tmp_path, capsys):
+    bad = json.loads(json.dumps(fig3d_order2_report))
+    bad["system"]["constraints"][0]["phi"] = "2*u_x - x_1"
+    status, out, _ = _run(capsys, "check", _write(tmp_path, bad), "--model", FIG3D)
+    assert status == 1 and "certificate FAILS against the constraint functions of" in out
