@@ -283,8 +283,8 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "", section: b
     import textwrap
 
     g = len(columns)
-    if g > 3:
-        raise InputError(f"plot: g = {g} grasp motion components; pictures are drawn for g <= 3 only")
+    if g > 3 and (panels or scene is None):
+        raise InputError(f"plot: g = {g} grasp motion components; pictures of M are drawn for g <= 3 only")
     paths = [Path(path)] if isinstance(path, (str, Path)) else [Path(x) for x in path]
     for out in paths:  # refuse before drawing
         if out.suffix.lower() not in (".png", ".pdf"):
@@ -305,18 +305,18 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "", section: b
             if basis is not None:
                 drawn.append(("section", (M, basis, frays)))
     key = ""
-    if max((len(r) for r in rows), default=0) > _LONG_NAME:  # long row names: numbered, with a key below
+    if panels and max((len(r) for r in rows), default=0) > _LONG_NAME:  # long row names: numbered, with a key below
         key = "Rows: " + "; ".join(f"{i + 1} = {r}" for i, r in enumerate(rows)) + "."
         rows = [str(i + 1) for i in range(len(rows))]
         footer = f"{key} {footer}".strip()
     k = len(drawn)
     ncols = 2 if k == 4 else min(k, _PER_ROW)
     nrows = -(-k // _PER_ROW)
-    wrapped = textwrap.wrap(footer, width=int(ncols * _PANEL * 15)) if footer else []
+    wrapped = textwrap.wrap(footer, width=int(max(ncols * _PANEL + 0.3, 7.0) * 14)) if footer else []
     per_legend_row = 3 if ncols <= 2 else 5
-    extra = 0.5 + 0.22 * len(wrapped) + (0.7 if g >= 2 else 0)
+    extra = 0.5 + 0.22 * len(wrapped) + 0.7
     with matplotlib.rc_context(_STYLE):
-        fig = plt.figure(figsize=(_PANEL * ncols + 0.3, (_PANEL + 0.6) * nrows + extra + (0.7 if suptitle else 0.2)))
+        fig = plt.figure(figsize=(max(_PANEL * ncols + 0.3, 7.0), (_PANEL + 0.6) * nrows + extra + (0.7 if suptitle else 0.2)))
         for p, (kind, payload) in enumerate(drawn):
             if kind == "scene":
                 ax = fig.add_subplot(nrows, ncols, p + 1)
@@ -343,7 +343,8 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "", section: b
                 ax = fig.add_subplot(nrows, ncols, p + 1)
                 (_panel2 if g == 2 else _panel1)(ax, A, rows, columns, title, lines, rays, arrows)
         if suptitle:
-            fig.suptitle(suptitle, fontweight="bold")
+            width = int(fig.get_size_inches()[0] * 8.5)  # characters of 12 pt bold per line
+            fig.suptitle("\n".join(textwrap.fill(line, width) for line in suptitle.split("\n")), fontweight="bold")
         handles, labels = [], []
         for ax in fig.axes:
             for h, lab in zip(*ax.get_legend_handles_labels()):
@@ -352,7 +353,7 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "", section: b
                     labels.append(lab)
         height = fig.get_size_inches()[1]
         legend_rows = -(-len(labels) // per_legend_row) if handles and g >= 2 else 0
-        bottom = (0.25 + 0.22 * len(wrapped) + 0.3 * legend_rows + (0.15 if legend_rows else 0)) / height
+        bottom = (0.25 + 0.22 * len(wrapped) + (0.3 * legend_rows + 0.15 if legend_rows else 0.45)) / height
         if legend_rows:
             fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), per_legend_row),
                        bbox_to_anchor=(0.5, (0.12 + 0.22 * len(wrapped)) / height))
@@ -563,7 +564,7 @@ def grasp_scene(model, assignments=None):
         ax.autoscale_view()
         (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
         cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-        half = 0.65 * max(x1 - x0, y1 - y0, size, 1.0)
+        half = 0.75 * max(x1 - x0, y1 - y0, size, 1.0)
         ax.set_xlim(cx - half, cx + half)
         ax.set_ylim(cy - half, cy + half)
         ax.set_xlabel("x (palm frame)")
@@ -604,7 +605,9 @@ def plot_command(args) -> int:
         model = load(args.file)
         assignments = parse_assignments(args.at)
         scene = grasp_scene(model, assignments)
-        if model.grasp.pairings and not model.grasp.contacts:  # contacts from geometry: its constraint functions
+        gm = model.matrix
+        geometric = bool(model.grasp.pairings) and not model.grasp.contacts  # its constraint functions exist
+        if geometric and gm.g <= 3:
             from symclosure.order2.from_model import system_from_model
 
             system = system_from_model(model, assignments)
@@ -612,16 +615,27 @@ def plot_command(args) -> int:
             for p in paths:
                 print(f"wrote {p}")
             return 0
-        gm = model.matrix
         M = gm.at(model.configuration_with(assignments))
         first = certify(M, columns=list(gm.columns), rows=list(gm.rows))
-        lines = rays = []
-        if not isinstance(first, Undecided) and first.free_cone is not None:
-            lines, rays = list(first.free_cone.lineality), list(first.free_cone.rays)
-        headline = _headline(first) + ("" if isinstance(first, Undecided) or first.verdict.value != "undetermined"
+        exact = first
+        if geometric and not isinstance(first, Undecided) and first.verdict.value == "undetermined":
+            from symclosure.order2.from_model import system_from_model
+            from symclosure.order2.second_order import certify_second_order
+
+            exact = certify_second_order(system_from_model(model, assignments))
+        headline = _headline(exact) + ("" if geometric or isinstance(first, Undecided)
+                                       or first.verdict.value != "undetermined"
                                        else "; contacts placed by hand: no constraint functions for order 2")
-        paths = plot_matrices([("M at the configuration (order 1)", M.tolist(), lines, rays, [])],
-                              gm.rows, gm.columns, args.output, suptitle=f"{model.name}\n{headline}", scene=scene)
+        if gm.g > 3:  # the cone cannot be drawn: the grasp and its exact verdict
+            paths = plot_matrices([], gm.rows, gm.columns, args.output, suptitle=f"{model.name}\n{headline}",
+                                  scene=scene, footer=f"g = {gm.g} grasp motion components: the cone of M is drawn "
+                                                      "for g <= 3 only.")
+        else:
+            lines = rays = []
+            if not isinstance(first, Undecided) and first.free_cone is not None:
+                lines, rays = list(first.free_cone.lineality), list(first.free_cone.rays)
+            paths = plot_matrices([("M at the configuration (order 1)", M.tolist(), lines, rays, [])],
+                                  gm.rows, gm.columns, args.output, suptitle=f"{model.name}\n{headline}", scene=scene)
     for p in paths:
         print(f"wrote {p}")
     return 0

@@ -232,3 +232,17 @@ def test_rounded_pads_are_drawn_as_circles(tmp_path, figures):
     assert sorted(round(float(c.center[0]), 9) for c in circles) == [-2.0, 2.0]
     assert all(c.radius == 1 for c in circles)
     plt.close(fig)
+
+
+def test_a_model_with_more_than_three_motions_is_drawn_as_the_grasp_with_its_exact_verdict(tmp_path, figures):
+    """g = 7 (Fig. 4): no cone can be drawn, but the hand, the disc and the verdict can."""
+    out = tmp_path / "fig4.png"
+    _run([str(ROOT / "derivations" / "fig4.toml"), "-o", str(out)])
+    assert _is_png(out)
+    (fig,) = figures
+    assert len(fig.axes) == 1 and fig.axes[0].get_title().startswith("the grasp at w0")
+    assert fig._suptitle.get_text().endswith("exact verdict: not-form-closed (order 1)")
+    assert "g = 7 grasp motion components: the cone of M is drawn for g <= 3 only." in " ".join(t.get_text() for t in fig.texts)
+    assert {"f1 distal", "f2 proximal", "palm"} <= {t.get_text() for t in fig.axes[0].texts}
+    with pytest.raises(InputError, match="g <= 3"):  # a matrix alone, without a grasp to draw, is still refused
+        plot_matrices([], ["c"], ["a", "b", "c", "d"], tmp_path / "x.png")
