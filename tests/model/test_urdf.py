@@ -754,3 +754,21 @@ def test_cli_bad_urdf_exits_2_naming_the_file_and_the_element(tmp_path, capsys, 
     err = capsys.readouterr().err
     assert err.startswith(f"symclosure: error: {urdf}: ") and err.count("\n") == 1 and match in err, err
     assert not (tmp_path / "out.toml").exists()
+
+
+def test_the_docs_example_side_file_is_valid():
+    """docs/urdf.rst's example side file is TOML with only side-file keys, accepted by the reader of side files."""
+    import tomllib
+
+    from symclosure.model.urdf import SIDE_KEYS
+
+    block = (ROOT / "docs" / "urdf.rst").read_text().split(".. code-block:: toml")[1].split("The keys:")[0]
+    side = tomllib.loads("\n".join(line[3:] for line in block.splitlines()))
+    assert set(side) <= set(SIDE_KEYS) and {"palm", "angles", "hold", "fingers", "object", "contacts"} <= set(side)
+    text = _spread().replace('name="s"', 'name="spread_1"').replace('name="a"', 'name="theta_1_1"')
+    text = text.replace('<origin xyz="0.5 0 0"/>', '<origin xyz="0.5 0 0" rpy="1.5708 0 0"/>')
+    text = text.replace('<axis xyz="0 -1 0"/>', '<axis xyz="0 0 1"/>')  # the flexion axes along z of rolled frames
+    side["hold"]["s2"] = "0"
+    side["contacts"][0]["location"] = 0
+    data, notes = urdf_to_model(text, "hand.urdf", side, ["a_1=wheel and worm drive:+1"])
+    assert data["fingers"][0]["name"] == "thumb" and data["fingers"][0]["base"]["rotation"] == {"x": "90 deg"}
