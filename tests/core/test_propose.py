@@ -222,3 +222,14 @@ def test_basis_rows_modulo_p_are_nonsingular_and_an_unlucky_prime_falls_back():
     p = (1 << 61) - 1
     assert basis_rows_of([[p, 0], [0, 1], [1, 1]], 2) == (1, 2)  # row 0 vanishes mod p: another valid choice
     assert basis_rows_of([[p, 0], [0, 1]], 2) == (0, 1)  # rank 1 mod p: the exact echelon form decides
+
+
+def test_large_blocks_go_from_the_shortest_rounding_to_the_floats_exact_values(monkeypatch):
+    """Past ``_LARGE`` rows the second round is the floats' exact values alone; they still decide."""
+    from symclosure.core import rational
+
+    monkeypatch.setattr(rational, "_LARGE", 0)
+    M, g = _chain(3 * 10**6, 2)  # the 4-bit rounding flushes the small weights: the second round decides
+    verdict, E, weights, motion, *_, used = rational_pieces([[F(x) for x in row] for row in M], g)
+    assert used == PROPOSED and verdict.value == "form-closed"
+    assert cone.check_split(M, g, E, weights, motion) and max(weights) / min(weights) > 10**12
