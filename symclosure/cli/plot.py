@@ -1,11 +1,11 @@
-"""``symclosure plot``: forbidden half-spaces and permitted cones for g <= 3 (Figs. 8-13)."""
+"""``symclosure plot``: the exact verdict, the grasp, and for g <= 3 the forbidden half-spaces and permitted cones (Figs. 8-13)."""
 
 from __future__ import annotations
 
 from symclosure.cli.options import add_place
 from symclosure.limits import PLOT_STEP
 
-HELP = "forbidden half-spaces and permitted cones for g <= 3 (Figs. 8-13)"
+HELP = "pictures under the exact verdict: the hand and the object (models), the cones of M for g <= 3 (Figs. 8-13)"
 
 
 def add_arguments(parser) -> None:
