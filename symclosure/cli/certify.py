@@ -167,9 +167,12 @@ def run(args) -> int:
             return 0
     if args.json:
         out = result.to_json()
-        if result.decided:
+        if not result.decided:  # undecided: still say which M (and model) it is about
+            entries = ([[format_number(x) for x in row] for row in src.matrix.tolist()] if model is not None
+                       else _file_entries(args.file, None))
+        if entries is not None:
             out["M"] = entries
-        if model is not None and result.decided:
+        if model is not None:
             out["model"] = model_block(args.file, model, configuration, digest)
         print(json.dumps(out, indent=2))
     else:

@@ -217,3 +217,12 @@ def test_order2_report_with_other_functions_fails_against_the_model(fig3d_order2
     bad["system"]["constraints"][0]["phi"] = "2*u_x - x_1"
     status, out, _ = _run(capsys, "check", _write(tmp_path, bad), "--model", FIG3D)
     assert status == 1 and "certificate FAILS against the constraint functions of" in out
+
+
+def test_an_undecided_report_still_says_which_m(matrices_dir, tmp_path, capsys):
+    status, out, _ = _run(capsys, "certify", str(matrices_dir / "irrational_transcendental.json"), "--json")
+    report = json.loads(out)
+    assert status == 0 and report["answer"] == "undecided"
+    assert report["M"][0] == ["cos(7/10)", "sin(7/10)"]
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report))
+    assert status == 1 and "it claims no verdict, so there is nothing to check" in out
