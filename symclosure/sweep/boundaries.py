@@ -380,13 +380,20 @@ def _factors(polys, x) -> list[sympy.Poly]:
 
 def _default_evaluate(M, x):
     def evaluate(v):
-        return M.xreplace({x: v})
+        A = M.xreplace({x: v})
+        if any(e.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo) for e in A):
+            raise ZeroDivisionError  # a denominator of M vanishes at v
+        return A
 
     return evaluate
 
 
-def _decide(evaluate, v) -> tuple[str, str]:
-    """(verdict, why) of M at x = v: certified, or a non-verdict with the reason."""
+def _decide(evaluate, v, M=None, x=None) -> tuple[str, str]:
+    """(verdict, why) of M at x = v: certified, or a non-verdict with the reason.
+
+    At a rational v the matrix certified is also compared with the symbolic M(v) whose
+    minors gave the candidates: a difference would be a bug, never a verdict.
+    """
     from symclosure.core.certificate import Undecided
     from symclosure.core.dispatch import certify
 
@@ -398,6 +405,13 @@ def _decide(evaluate, v) -> tuple[str, str]:
         return CANNOT_DECIDE, str(exc)
     except InputError as exc:
         return INFEASIBLE, str(exc)
+    if M is not None and isinstance(v, sympy.Rational):
+        try:
+            same = sympy.Matrix(A) == M.xreplace({x: v}).applyfunc(sympy.cancel)
+        except ZeroDivisionError:
+            same = False
+        if not same:
+            raise ArithmeticError(f"the symbolic M and the model's M differ at {x} = {v}: a bug, please report it")
     try:
         result = certify(A)
     except SymclosureError as exc:
@@ -495,7 +509,7 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
         if isinstance(pt, _Root) and tuple(pt.p.all_coeffs()) in den_factors:
             full.append([expr, expr, True, True, UNDEFINED, (), "a denominator of M vanishes"])
         else:
-            v, why = _decide(evaluate, expr)
+            v, why = _decide(evaluate, expr, M, x)
             if v == CANNOT_DECIDE and at_roots and isinstance(pt, _Root):
                 reduced = _reduced_at(M, x, pt)
                 if reduced is not None:
@@ -505,7 +519,7 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
             full.append([expr, expr, True, True, v, (expr,), why])
         if k + 1 < len(points):
             q = _between(pt, points[k + 1])
-            v, why = _decide(evaluate, q)
+            v, why = _decide(evaluate, q, M, x)
             if v in (INFEASIBLE, UNDEFINED, CANNOT_DECIDE):
                 why = f"at its interior point {name} = {_show(q)}: {why}"
             nxt = points[k + 1].expr if isinstance(points[k + 1], _Root) else points[k + 1]

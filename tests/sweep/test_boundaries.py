@@ -165,6 +165,11 @@ def test_a_denominator_makes_a_point_undefined():
                          "form-closed for s in (0, 1]"]
 
 
+def test_a_denominator_at_an_end_of_the_range():
+    b = matrix_boundaries(_four_contacts(1 / s), s, 0, 1)
+    assert b.lines() == ["undefined for s = 0: an entry of M divides by zero", "form-closed for s in (0, 1]"]
+
+
 def test_a_boundary_at_an_end_of_the_range():
     b = matrix_boundaries(_four_contacts(s), s, F(-1, 3), 0)
     assert b.lines() == ["not-form-closed for s in [-1/3, 0)", "undetermined for s = 0"]
