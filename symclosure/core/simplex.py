@@ -16,7 +16,8 @@ A basis is the set of basic columns; every row has at most one of ``t_i``,
 basis matrix reduces to the square block ``A_LW`` (a Schur complement of the
 unit columns): each solve is one FLINT integer solve of size |W| <= rank M,
 not of size n. HiGHS's optimal basis is the warm start; if it is not primal
-feasible in exact arithmetic the simplex starts from ``w = t = s = 0``.
+feasible in exact arithmetic but dual feasible, dual simplex pivots repair
+it, and otherwise the simplex starts from ``w = t = s = 0``.
 Dantzig's rule with Bland's rule after a run of degenerate pivots
 terminates. Whatever this returns is checked again by the caller
 (:func:`symclosure.core.cone.check_split`), and None sends it to cdd.gmp.
@@ -120,6 +121,89 @@ def _duals(A, n, r, blocks) -> list | None:
     return y
 
 
+def _row_of_inverse(A, n, r, blocks, p) -> list | None:
+    """rho with B^T rho = e_p for the basic column p: row p of B^{-1}, by rows."""
+    W, U, L = blocks
+    rho = [flint.fmpq(0)] * n
+    for i, j in U.items():
+        if j == p:
+            rho[i] = flint.fmpq(-1)
+    rhs = [(1 if w == p else 0) - sum((A[i][w] * rho[i] for i in U), flint.fmpq(0)) for w in W]
+    rL = _solve_t(A, L, W, rhs)
+    if rL is None:
+        return None
+    for i, v in zip(L, rL):
+        rho[i] = v
+    return rho
+
+
+def _dot_column(A, n, r, j, v) -> flint.fmpq:
+    """a_j^T v for column j of [A | -I | -I]."""
+    if j < r:
+        return sum((A[i][j] * v[i] for i in range(n)), flint.fmpq(0))
+    return -v[(j - r) % n]
+
+
+def _reduced_cost(A, n, r, j, y) -> flint.fmpq:
+    """d_j = c_j - a_j^T y (c = 1 on the t's)."""
+    return (1 if r <= j < r + n else 0) - _dot_column(A, n, r, j, y)
+
+
+def _dual_feasible(A, n, r, basis: Basis, y) -> bool:
+    basic = set(basis.basic)
+    for j in range(r + 2 * n):
+        if j in basic:
+            continue
+        d = _reduced_cost(A, n, r, j, y)
+        if (d != 0) if j < r else (d < 0 if j in basis.at_upper else d > 0):
+            return False
+    return True
+
+
+def _dual_simplex(A, n, r, basis: Basis, max_pivots: int) -> Basis | None:
+    """Bounded dual simplex from a dual feasible basis to a primal feasible one, or None.
+
+    The leaving variable is the first basic one out of its bounds; the entering
+    one keeps every reduced cost's sign (smallest ratio, first index on ties).
+    """
+    for _ in range(max_pivots):
+        blocks = _blocks(A, n, r, basis.basic)
+        x = _primal(A, n, r, blocks, basis.at_upper) if blocks else None
+        if x is None:
+            return None
+        out = [j for j in sorted(x) if j >= r and (x[j] < 0 or (j < r + n and x[j] > 1))]
+        if not out:
+            return basis
+        p = out[0]
+        low = x[p] < 0  # x_p must rise to 0 (else fall to 1)
+        rho = _row_of_inverse(A, n, r, blocks, p)
+        y = _duals(A, n, r, blocks)
+        if rho is None or y is None:
+            return None
+        basic = set(basis.basic)
+        best, q = None, None
+        for j in range(r + 2 * n):
+            if j in basic:
+                continue
+            a = _dot_column(A, n, r, j, rho)  # x_p changes by -a per unit of x_j
+            if a == 0:
+                continue
+            if j >= r:
+                up = j not in basis.at_upper  # x_j can only rise from 0 (or fall from 1)
+                if (a < 0) != (up == low):
+                    continue
+            ratio = abs(_reduced_cost(A, n, r, j, y) / a)
+            if best is None or ratio < best:
+                best, q = ratio, j
+        if q is None:
+            return None  # the LP would be infeasible: impossible (w = t = s = 0); a bug, never a verdict
+        basis.at_upper.discard(q)
+        basis.basic[basis.basic.index(p)] = q
+        if not low and p < r + n:
+            basis.at_upper.add(p)
+    return None
+
+
 def _direction(A, n, r, blocks, q) -> dict | None:
     """alpha = B^{-1} a_q, keyed by basic column."""
     W, U, L = blocks
@@ -154,6 +238,11 @@ def solve_lp(A, n: int, r: int, start: Basis | None = None, max_pivots: int = 20
             x = _primal(A, n, r, blocks, start.at_upper)
             if x is not None and _feasible(x, n, r):
                 basis = Basis(start.basic, start.at_upper)
+            elif x is not None:  # primal infeasible: the dual simplex repairs it if it is dual feasible
+                y = _duals(A, n, r, blocks)
+                warm = Basis(start.basic, start.at_upper)
+                if y is not None and _dual_feasible(A, n, r, warm, y):
+                    basis = _dual_simplex(A, n, r, warm, 2 * (n + r))
     if basis is None:  # w = t = s = 0 is feasible: all s basic
         basis = Basis([r + n + i for i in range(n)], set())
     degenerate = 0

@@ -108,3 +108,21 @@ def test_a_wrong_optimum_is_caught_by_the_exact_check(monkeypatch):
 
     monkeypatch.setattr(simplex, "solve_lp", lying)
     assert simplex.simplex_split([[1, -1, 0], [-1, 0, 1], [0, 1, -1], [1, 1, 1]], 3) is None
+
+
+def test_a_primal_infeasible_warm_start_is_repaired_by_dual_pivots(monkeypatch):
+    M = integer_rows(near_degenerate(30, 40, F(1, 10**15), seed=2, strict=True))
+    found = {}
+    reduced.reduced_split(M, 30, found=found)
+    start = found["basis"]
+    A = [[row[j] for j in found["J"]] for row in M]
+    blocks = simplex._blocks(A, 40, 30, start.basic)
+    x = simplex._primal(A, 40, 30, blocks, start.at_upper)
+    assert not simplex._feasible(x, 40, 30)  # HiGHS's basis is slightly infeasible in exact arithmetic
+    calls = []
+    real = simplex._dual_simplex
+    monkeypatch.setattr(simplex, "_dual_simplex", lambda *a: calls.append(1) or real(*a))
+    seen = _pivots(monkeypatch)
+    got = simplex.simplex_split(M, 30, found["J"], start)
+    assert calls and got is not None and got[0] == frozenset() and cone.check_split(M, 30, *got)
+    assert seen["pivots"] < 10  # the cold start takes about 115 primal pivots here
