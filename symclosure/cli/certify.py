@@ -100,7 +100,10 @@ def _file_entries(path, fallback):
 
 
 def model_block(path, model, configuration: dict, digest: str) -> dict:
-    """The ``model`` block of a report: what M was derived from (checked by :func:`symclosure.verify.fields.check_model`)."""
+    """The ``model`` block of a report: what M was derived from.
+
+    Checked by :func:`symclosure.verify.fields.check_model`.
+    """
     return {"name": model.name, "file": str(path), "sha256": digest, "configuration": dict(configuration)}
 
 

@@ -165,6 +165,16 @@ def _same_exact(a: str, b: str, what: str) -> bool:
         return False  # not proved equal
 
 
+def _load_model_at(where, path, conf: dict):
+    """The model at the report's configuration; a refusal names the report as well as the model."""
+    from symclosure.cli.certify import load_model
+
+    try:
+        return load_model(path, [], conf)
+    except InputError as exc:
+        raise type(exc)(f"{where}: re-deriving M from {path} at the report's configuration: {exc}") from None
+
+
 def check_model(args, report) -> int:
     """``check REPORT --model MODEL``: the certificate by the verifier, then M re-derived and compared.
 
@@ -173,7 +183,6 @@ def check_model(args, report) -> int:
     derivation code and must equal it. A report without an embedded M (an
     older one) is checked against M derived at the model's own configuration.
     """
-    from symclosure.cli.certify import load_model
     from symclosure.core.certificate import format_number
     from symclosure.verify.fields import check_model as check_model_block
     from symclosure.verify.rational import check_report
@@ -192,7 +201,7 @@ def check_model(args, report) -> int:
             return 1
     embedded = isinstance(report, dict) and "M" in report
     conf = block["configuration"] if block is not None else {}
-    model, conf_used, digest, M, _, _ = load_model(path, [], conf)
+    model, conf_used, digest, M, _, _ = _load_model_at(where, path, conf)
     derived = [[format_number(M[i, j]) for j in range(M.cols)] for i in range(M.rows)]
     at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
     result = check_report(report["M"] if embedded else derived, report)
@@ -241,7 +250,6 @@ def check_model(args, report) -> int:
 
 def _check_model_system(args, report) -> int:
     """``check ORDER2-REPORT --model MODEL``: the functions re-derived from the model's shapes, then the verifier."""
-    from symclosure.cli.certify import load_model
     from symclosure.order2.from_model import system_from_model
     from symclosure.verify.fields import check_model as check_model_block
     from symclosure.verify.order2 import check_second_order_report
@@ -254,7 +262,7 @@ def _check_model_system(args, report) -> int:
             print(f"{where}: certificate FAILS: {problem}")
             return 1
     conf = block["configuration"] if block is not None else {}
-    model, conf_used, digest, _, _, _ = load_model(path, [], conf)
+    model, conf_used, digest, _, _, _ = _load_model_at(where, path, conf)
     system = system_from_model(model, conf_used)
     rest = {k: v for k, v in report.items() if k != "model"}
     result = check_second_order_report(rest, system.to_json())

@@ -94,7 +94,8 @@ def _matrix_shape(M, n: int | None = None, g: int | None = None) -> str | None:
         return f"the embedded M has {len(M)} x {width} entries, beyond the verifier's limit MAX_MATRIX_ENTRIES"
     for i, row in enumerate(M):
         if len(row) != width:
-            return f"the embedded M's row {i} has {len(row)} entries; expected {width} (the columns of the matrix checked)"
+            return (f"the embedded M's row {i} has {len(row)} entries; expected {width} "
+                    "(the columns of the matrix checked)")
         for j, x in enumerate(row):
             if not isinstance(x, str) or not x.strip() or len(x) > MAX_ENTRY_CHARS:
                 return f"the embedded M's entry [{i}][{j}] is {echo(x)}; expected an exact number as a string"

@@ -76,7 +76,8 @@ def test_compiled_matrix_names_the_entry_with_row_and_column_names():
                         rows=["r0", "r1"], columns=["u", "v"])
     with pytest.raises(InputError) as e:
         ev.exact({a: angle("0 deg"), x: 1})
-    assert str(e.value) == "configuration: singular, entry [0][1] (r0, v) of the matrix, 1/(x - 1), divides by zero at x = 1"
+    assert str(e.value) == ("configuration: singular, entry [0][1] (r0, v) of the matrix, 1/(x - 1), divides by zero "
+                            "at x = 1")
     with pytest.raises(InputError) as e:
         ev.exact({a: angle("tan_half:1"), x: 2})  # 90 degrees: cos a = 0
     assert str(e.value) == ("configuration: singular, entry [1][0] (r1, u) of the matrix, 1/cos(a), divides by zero "
