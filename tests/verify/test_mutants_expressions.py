@@ -221,3 +221,15 @@ def test_exact_decimals_and_xor():
     assert parse("1.5", {}, "w") == sympy.Rational(3, 2)
     assert parse("3^2", {}, "w") == 9
     assert parse("E**(1/2)", {}, "w") == sympy.exp(sympy.Rational(1, 2))
+
+
+def test_a_power_of_zero_makes_no_digits():
+    # x__log10__mutmut_19 (log10 of 0 taken as 1): 0**5000 is 0, not a number of 5000 digits
+    assert parse("0**5000", {}, "w") == 0
+    assert parse("(0*1)**9000 + 1", {}, "w") == 1
+
+
+def test_one_to_a_negative_power_inside_a_root_is_one():
+    # x__rational__mutmut_39 (b == 1 and e < 0 not evaluated): 1**-1 * 10**301 is 10**301, refused
+    _root_refused("sqrt(1**-1*10**301)")
+    assert parse("sqrt(1**-1*10**299)", {}, "w") == sympy.sqrt(10) * 10**149
