@@ -226,3 +226,13 @@ def test_an_undecided_report_still_says_which_m(matrices_dir, tmp_path, capsys):
     assert report["M"][0] == ["cos(7/10)", "sin(7/10)"]
     status, out, _ = _run(capsys, "check", _write(tmp_path, report))
     assert status == 1 and "it claims no verdict, so there is nothing to check" in out
+
+
+def test_a_configuration_the_model_refuses_is_one_line_naming_both(fig3c_report, tmp_path, capsys):
+    report = json.loads(json.dumps(fig3c_report))
+    report["model"]["configuration"]["zz"] = "1"
+    path = _write(tmp_path, report)
+    status, _, err = _run(capsys, "check", path, "--model", FIG3C)
+    assert status == 2 and err.count("\n") == 1
+    assert f"{path}: re-deriving M from {FIG3C} at the report's configuration: " in err
+    assert "unknown coordinate 'zz'" in err
