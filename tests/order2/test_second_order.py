@@ -656,3 +656,11 @@ def test_order2_html_shows_an_escape_path_and_escapes_names():
     html = r._repr_html_()
     assert "escape path w(t) = w0 + t" in html and "<floor>" not in html and "&lt;floor&gt;" in html
     assert "roof &amp; wall" in html
+
+
+def test_order2_html_when_first_order_decides():
+    r = certify_second_order(system_from_text(["x"], ["x", "-x + x**2"], [0]))
+    assert r.order == 1 and r.certificate is None
+    html = r._repr_html_()
+    assert f"{r.verdict.value}</strong> (order 1, exact)" in html and "first order decides" in html
+    assert "R = Z" not in r._repr_latex_()
