@@ -116,6 +116,7 @@ def run(args) -> int:
         from symclosure.order2.second_order import second_order_command
 
         args.order = args.series_order
+        _log.info("constraint system %s: order 1 from the gradients at w0, then order 2", args.file)
         return second_order_command(args)
     if args.heuristic or args.step is not None:
         raise InputError(f"{args.file}: --heuristic and --step apply to constraint-system files (docs/higher_order.rst)")

@@ -19,7 +19,11 @@ option given, an unreadable file, a limit exceeded).
 
 from __future__ import annotations
 
+import logging
+
 from symclosure.errors import InputError, SymclosureError
+
+_log = logging.getLogger(__name__)
 
 HELP = ("re-verify a saved certificate (JSON from certify --json) with the independent verifier: against the M it "
         "embeds, a matrix file, a constraint system, or M re-derived from a hand model")
@@ -66,6 +70,7 @@ def run(args) -> int:
         return check_system(args)
     from symclosure.verify.inputs import read_json
 
+    _log.info("read report %s (the verifier's reader)", where)
     report = _read(read_json, where, "a JSON report (from certify --json)")
     if getattr(args, "model", None) is not None:
         return check_model(args, report)
@@ -84,6 +89,7 @@ def _check_matrix_file(where, report, path) -> int:
     from symclosure.verify.inputs import read_matrix
     from symclosure.verify.rational import check_report
 
+    _log.info("read matrix file %s and verify (symclosure.verify)", path)
     src = _read(read_matrix, path)
     result = check_report([list(row) for row in src.rows], report)
     problems = list(result.problems)
@@ -131,6 +137,7 @@ def _check_embedded(where, report) -> int:
     except ValueError as exc:
         print(f"{where}: certificate FAILS: {exc}")
         return 1
+    _log.info("verify the certificate against the embedded M (symclosure.verify)")
     result = check_report(M, report)
     if not result.ok:
         print(f"{where}: certificate FAILS against the M embedded in the report: {'; '.join(result.problems)}")
@@ -201,9 +208,11 @@ def check_model(args, report) -> int:
             return 1
     embedded = isinstance(report, dict) and "M" in report
     conf = block["configuration"] if block is not None else {}
+    _log.info("re-derive M from %s (derivation code, symclosure.model)", path)
     model, conf_used, digest, M, _, _ = _load_model_at(where, path, conf)
     derived = [[format_number(M[i, j]) for j in range(M.cols)] for i in range(M.rows)]
     at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
+    _log.info("verify the certificate (symclosure.verify)")
     result = check_report(report["M"] if embedded else derived, report)
     against = "the M embedded in the report" if embedded else f"M derived from {path} at its [configuration] ({at})"
     if not result.ok:
@@ -263,6 +272,7 @@ def _check_model_system(args, report) -> int:
             return 1
     conf = block["configuration"] if block is not None else {}
     model, conf_used, digest, _, _, _ = _load_model_at(where, path, conf)
+    _log.info("re-derive the constraint functions from %s (derivation code, symclosure.order2.from_model)", path)
     system = system_from_model(model, conf_used)
     rest = {k: v for k, v in report.items() if k != "model"}
     result = check_second_order_report(rest, system.to_json())

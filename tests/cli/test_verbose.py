@@ -70,3 +70,14 @@ def test_v_on_a_model_logs_load_derive_and_order_2(capsys):
                  "symclosure.cli.certify INFO: first order is undetermined: order 2 from the model's shapes",
                  "symclosure.cli.certify INFO: order 2: "):
         assert step in err, step
+
+
+def test_v_logs_the_steps_of_check(tmp_path, capsys):
+    status, out, _ = _run(capsys, "certify", EQ47, "--json")
+    report = tmp_path / "r.json"
+    report.write_text(out)
+    status, out, err = _run(capsys, "check", str(report), "-v")
+    assert status == 0 and "certificate verified" in out
+    assert f"symclosure.cli.check INFO: read report {report}" in err
+    assert "symclosure.cli.check INFO: verify the certificate against the embedded M (symclosure.verify)" in err
+    assert _run(capsys, "check", str(report))[2] == ""
