@@ -331,6 +331,12 @@ def _parameters(doc: _Doc, model, vals) -> None:
             normal = "$y$ (phalanx normal)" if c.normal is None else \
                 f"${latex(sympy.Matrix([list(c.normal)]))}$ (phalanx frame)"
             rows.append(f"{_tt(c.name)} & {_tt(c.finger)}, phalanx {c.phalanx} & {where} & {normal}")
+    rows += _pairing_rows(g, vals)
+    if g.object.shape is not None:
+        doc.text("\\paragraph{Object} " + _shape_latex(g.object.shape) + " (object frame = palm frame at the zero "
+                 "pose). Each contact below is a pad touching a feature of it; its row of $\\boldsymbol{M}$ is the "
+                 "gradient of the exact gap $\\varphi_i(w)$ of the two shapes (eq. 6, 11, 34), and the gap is "
+                 "proved to be exactly 0 at the configuration.")
     doc.text("\\paragraph{Contacts} frictionless, normals towards the object (eq. 10, 35).\n\n"
              "\\begin{center}\\small\n\\begin{tabular}{llll}\n\\toprule\ncontact & on & place & normal \\\\\n"
              "\\midrule\n" + " \\\\\n".join(rows) + " \\\\\n\\bottomrule\n\\end{tabular}\n\\end{center}")
@@ -369,6 +375,64 @@ def _parameters(doc: _Doc, model, vals) -> None:
         lines = [f"{latex(s)} &= {_value_latex(v)}" for s, v in vals.items() if str(s) in given]
         doc.label("\\paragraph{Configuration} (exact; coordinates that M does not depend on are omitted)")
         doc.align(lines)
+
+
+def _vector_latex(v) -> str:
+    return latex(sympy.Matrix([list(v)]))
+
+
+def _shape_latex(shape) -> str:
+    """The object's shape and its exact dimensions (``box``: size, centre ...)."""
+    import dataclasses
+
+    parts = []
+    for f in dataclasses.fields(shape):
+        v = getattr(shape, f.name)
+        if f.name == "name" or callable(v) or isinstance(v, (list, dict)):
+            continue
+        if isinstance(v, tuple) and any(x is None for x in v):  # an arc polygon's straight edges
+            text = "$(" + ", ".join("\\infty" if x is None else latex(x) for x in v) + ")$"
+        elif isinstance(v, tuple) and v and isinstance(v[0], tuple):
+            text = ", ".join(f"${_vector_latex(x)}$" for x in v)
+        elif isinstance(v, tuple):
+            text = f"${_vector_latex(v)}$"
+        elif isinstance(v, sympy.Basic):
+            text = f"${latex(v)}$"
+        else:
+            continue
+        parts.append(f"{_text(f.name.replace('_', ' '))} {text}")
+    return f"{_text(type(shape).__name__.lower())}: " + "; ".join(parts)
+
+
+def _pad_latex(pad) -> str:
+    """A pad in its phalanx frame (or the palm's plane), in words and exact numbers."""
+    from symclosure.model import shapes
+
+    if isinstance(pad, shapes.FlatPad):
+        return f"flat pad {_tt(pad.name)} from ${_vector_latex(pad.start[:2])}$ to ${_vector_latex(pad.end[:2])}$"
+    if isinstance(pad, shapes.PointTip):
+        return f"point tip {_tt(pad.name)} at ${_vector_latex(pad.point[:2])}$"
+    if isinstance(pad, shapes.RoundedPad):
+        return f"rounded pad {_tt(pad.name)}, centre ${_vector_latex(pad.center[:2])}$, radius ${latex(pad.radius)}$"
+    return f"palm plane through ${_vector_latex(pad.point)}$"  # PalmPad
+
+
+def _pairing_rows(grasp, vals) -> list[str]:
+    """Table rows of the geometric contacts: the pad, the feature, and the contact point and unit normal at the configuration."""
+    from symclosure.exact.sign import tidy
+    from symclosure.model.geometry import displacement_symbols
+
+    zero = {d: 0 for d in displacement_symbols(grasp.object.motions).values()}
+    rows = []
+    for c in grasp.pairings:
+        cf = grasp.contact_functions[c.name]
+        p = _substitute(sympy.Matrix(cf.point).xreplace(zero), vals)
+        n = _substitute(sympy.Matrix(cf.normal).xreplace(zero), vals)
+        n = (n / sympy.sqrt(n.dot(n))).applyfunc(tidy)
+        on = "palm" if c.on_palm else f"{_tt(c.finger)}, phalanx {c.phalanx}"
+        rows.append(f"{_tt(c.name)} & {on}: {_pad_latex(c.pad)} & {_text(c.feature)} at ${_vector_latex(p)}$ & "
+                    f"${_vector_latex(n)}$ (palm frame)")
+    return rows
 
 
 def _drive_parameters(d) -> str:
@@ -418,6 +482,12 @@ def _transmission(doc: _Doc, model, vals, remarks: list) -> None:
         doc.matrix("\\boldsymbol{L}", gm.L, None)
 
 
+def _ratios_remark(c, X, undecided: str, equal: str, different: str) -> str:
+    """The remark on a drive's derived row c against the printed ratios X (eq. 31 or 32: X_n = -c_n), decided exactly."""
+    same = comparisons.all_same((-x, y) for x, y in zip(c, X)) if len(c) == len(X) else False
+    return undecided if same is None else (equal if same else different)
+
+
 def _drive(doc: _Doc, model, d, vals, remarks: list) -> None:
     finger = next(f for f in model.grasp.hand.fingers if f.name == d.finger)
     k = [f.name for f in model.grasp.hand.fingers].index(d.finger) + 1
@@ -434,14 +504,12 @@ def _drive(doc: _Doc, model, d, vals, remarks: list) -> None:
         doc.eq(f"{bar} = {latex(c)}{latex(joint_row)}", None)
         doc.eq(", ".join(f"X_{{{n},{k}}} = -\\prod_{{i=1}}^{{{n}}} \\frac{{r_{{2i,{k}}}}}{{r_{{2i-1,{k}}}}} = "
                          f"{latex(x)}" for n, x in enumerate(X32, 1)), "32")
-        same = comparisons.all_same((-x, y) for x, y in zip(c, X32)) if len(c) == len(X32) else False
-        if same is None:
-            remarks.append(f"Finger {k}: whether the ratios derived from the cable lengths equal eq. 32 as printed "
-                           "could not be decided exactly.")
-        else:
-            remarks.append(f"Finger {k}: the ratios derived from the cable lengths "
-                           + ("equal" if same else "differ from") + " eq. 32 as printed"
-                           + (f" ($X_{{1,{k}}} = {latex(X32[0])}$ included)." if same else "."))
+        derived = f"Finger {k}: the ratios derived from the cable lengths"
+        remarks.append(_ratios_remark(
+            c, X32, f"Finger {k}: whether the ratios derived from the cable lengths equal eq. 32 as printed could "
+                    "not be decided exactly.",
+            f"{derived} equal eq. 32 as printed ($X_{{1,{k}}} = {latex(X32[0])}$ included).",
+            f"{derived} differ from eq. 32 as printed."))
     else:
         from symclosure.model import fourbar
 
@@ -461,14 +529,12 @@ def _drive(doc: _Doc, model, d, vals, remarks: list) -> None:
             doc.eq(", ".join(f"h_{{{i},{k}}} = {latex(x)}" for i, x in enumerate(h, 2)), None)
             doc.eq(", ".join(f"X_{{{n},{k}}} = -\\prod_{{i=2}}^{{{n}}} \\frac{{h_{{i,{k}}}}}{{h_{{i,{k}}} + "
                              f"l_{{i-1,{k}}}}} = {latex(x)}" for n, x in enumerate(X31, 1)), "31")
-            same = comparisons.all_same((-x, y) for x, y in zip(c, X31)) if len(c) == len(X31) else False
-            if same is None:
-                remarks.append(f"Finger {k}: whether eq. 31, with $h_{{i,{k}}}$ measured from the geometry, gives "
-                               "the derived ratios could not be decided exactly.")
-            else:
-                remarks.append(f"Finger {k}: with $h_{{i,{k}}}$ measured from the geometry, eq. 31 "
-                               + ("gives" if same else "does not give") + " the derived ratios $X_{n,"
-                               + f"{k}}} = -c_n$, the empty product $X_{{1,{k}}} = -1$ included.")
+            measured = f"Finger {k}: with $h_{{i,{k}}}$ measured from the geometry, eq. 31"
+            ratios = f"the derived ratios $X_{{n,{k}}} = -c_n$, the empty product $X_{{1,{k}}} = -1$ included."
+            remarks.append(_ratios_remark(
+                c, X31, f"Finger {k}: whether eq. 31, with $h_{{i,{k}}}$ measured from the geometry, gives the "
+                        "derived ratios could not be decided exactly.",
+                f"{measured} gives {ratios}", f"{measured} does not give {ratios}"))
     printed = sympy.Matrix([[2 - (-c[0])] + [c[j] for j in range(1, c.cols)]])
     if comparisons.same(printed[0], c[0]) is False:  # 2 - X_1 vs -X_1: they differ by 2, always
         remarks.append(

@@ -68,7 +68,31 @@ def load_grasp_matrix(path: str, at: list[str]) -> tuple[sympy.Matrix, list[str]
     return M, list(gm.columns), list(gm.rows)
 
 
+def _pythagorean(e: sympy.Expr) -> sympy.Expr:
+    """``sin(a)**n`` rewritten as ``sin(a)**(n % 2) * (1 - cos(a)**2)**(n // 2)`` and expanded: the same value."""
+    powers = {p: sympy.sin(p.base.args[0]) ** (p.exp % 2) * (1 - sympy.cos(p.base.args[0]) ** 2) ** (p.exp // 2)
+              for p in e.atoms(sympy.Pow)
+              if isinstance(p.base, sympy.sin) and p.exp.is_Integer and p.exp >= 2}
+    return sympy.expand(e.xreplace(powers)) if powers else e
+
+
+def _tidy_entry(e) -> sympy.Expr:
+    """An entry as ``show`` prints it: :func:`symclosure.exact.sign.tidy` (value-preserving), after sin^2 = 1 - cos^2.
+
+    >>> th = sympy.Symbol("th", real=True)
+    >>> _tidy_entry(3 * sympy.sin(th)**2 / 2 + 3 * sympy.cos(th)**2 / 2)
+    3/2
+    """
+    from symclosure.exact.sign import tidy
+
+    e = sympy.sympify(e)
+    if e.is_Rational:
+        return e
+    return tidy(_pythagorean(e) if e.free_symbols else e)
+
+
 def _block(title: str, matrix, columns=None) -> str:
+    matrix = sympy.Matrix(matrix).applyfunc(_tidy_entry)
     head = f"{title} ({matrix.rows}x{matrix.cols})" + (f"  columns: {', '.join(columns)}" if columns else "")
     if matrix.rows == 0:
         return head + "\n  (none)"
@@ -209,13 +233,29 @@ def _finger_at(model: Model, finger, drive, conf: dict, given: set) -> tuple[dic
     return at, shown
 
 
-def _finger_locations(model: Model, finger) -> tuple:
-    """:math:`k_1..k_n` from the contacts on the finger's phalanges (every phalanx must touch: J square)."""
+def _finger_locations(model: Model, finger, conf: dict) -> tuple:
+    """:math:`k_1..k_n` from the contacts on the finger's phalanges (every phalanx must touch: J square).
+
+    A contact given by geometry (a pad on the object) is placed at the configuration
+    (:func:`symclosure.model.geometry.phalanx_contact`): its normal must be the phalanx
+    normal :math:`y_i` and :math:`k_i` is its point's coordinate along the phalanx.
+    """
     from symclosure.model.forces import exact_sign
 
     ks = []
     for i in range(1, finger.n + 1):
         c = model.grasp.phalanx_contact(finger.name, i)
+        pairing = model.grasp.phalanx_pairing(finger.name, i)
+        if c is None and pairing is not None:
+            from symclosure.model.geometry import phalanx_contact
+
+            point, normal = phalanx_contact(model.grasp, pairing, model.matrix.values(conf))
+            if normal != (0, 1, 0):
+                raise InputError(f"{model.path}: contact {pairing.name}: normal {list(normal)} in the frame of "
+                                 f"phalanx {i} at this configuration; the force analysis takes contacts along the "
+                                 f"phalanx normal y_i = [0, 1, 0] (eq. 12-14)")
+            ks.append(point[0])  # the coordinate along the phalanx: k_i (an offset along y_i changes no row of J)
+            continue
         if c is None:
             raise InputError(f"{model.path}: contacts: finger {finger.name} has no contact on phalanx {i}; the forces "
                              f"f = J^-T T^-T t need a contact on every phalanx (J square)")
@@ -286,6 +326,11 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
         if name not in known:
             raise InputError(f"{path}: --at {name}: unknown coordinate; expected one of {', '.join(sorted(known))}")
     conf = model.configuration_with(assignments)
+    if model.grasp.pairings:  # contacts given by geometry: proved to touch here (gap 0), or refused naming one
+        try:
+            model.matrix.check_contacts(model.matrix.values(conf))
+        except InputError as exc:
+            raise type(exc)(f"{path}: {exc}") from None
     for k, v in _solved(model, assignments).items():  # crank angles solved from the joints (loop closure)
         conf.setdefault(k, v)
     ts = parse_torques(torques, path)
@@ -313,7 +358,7 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
         if prismatic:
             raise InputError(f"{path}: fingers: finger {f.name} has prismatic joints ({', '.join(prismatic)}); the "
                              f"force analysis of a {d.kind} drive takes revolute joints")
-        locations = _finger_locations(model, f)
+        locations = _finger_locations(model, f, conf)
         fat, shown = _finger_at(model, f, d, conf, set(assignments))
         t = ts.get(f.name, (sympy.Integer(1),) + (sympy.Integer(0),) * (f.n - 1))
         try:

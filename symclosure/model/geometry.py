@@ -53,6 +53,8 @@ __all__ = [
     "contact_functions",
     "displacement_symbols",
     "object_placement",
+    "phalanx_contact",
+    "substitute_values",
 ]
 
 
@@ -204,6 +206,12 @@ def _vertices(shape):
     return None
 
 
+def _on_arc(where, feature, chord, X):
+    """Inequality: the contact point X (object frame) is on the arc, i.e. outside its chord (a minor arc)."""
+    a, _, unit = chord
+    return (f"{where}: the contact point is on the arc of {feature} (outside its chord)", (X - _v(a)).dot(_v(unit)))
+
+
 def _pad_extent(pad, R, o, world_point, label):
     """Inequalities: the contact point lies on the flat pad's segment (phalanx frame)."""
     if not isinstance(pad, S.FlatPad):
@@ -247,7 +255,15 @@ def contact_functions(shape, pairing: ContactPairing, motions, frame=None, disp=
         if kind == "cylinder":
             raise InputError(f"{where}: a flat pad on the side of a cylinder is a line contact; use a rounded pad "
                              f"or a point tip")
-        if kind == "vertex":
+        if kind == "vertex" and isinstance(shape, S.ArcPolygon):
+            raise InputError(f"{where}: a flat pad on a vertex of an arc polygon is not supported (its arcs may cross "
+                             f"the pad); name an edge")
+        if kind == "arc":  # a flat pad on an arc: as on a disc of the arc's radius, the point on the arc
+            C, rho = _v(feat[1]), feat[2]
+            phi = n.dot(Q * C + T - q) - rho
+            point = Q * C + T - rho * n
+            ineqs.append(_on_arc(where, pairing.feature, feat[3], Q.T * (point - T)))
+        elif kind == "vertex":
             V = Q * _v(feat[1]) + T
             phi = n.dot(V - q)
             point = V
@@ -298,6 +314,13 @@ def contact_functions(shape, pairing: ContactPairing, motions, frame=None, disp=
                 ineqs.append((f"{where}: the contact point is on the {pairing.feature} face", rad**2 - dxy.dot(dxy)))
             normal = -(Q * N)
             point = Q * X + T
+        elif kind == "arc":  # a rounded pad or a tip on an arc: as on a disc, the point on the arc
+            C, rho = _v(feat[1]), feat[2]
+            d = c - (Q * C + T)
+            phi = _norm(d) - rho - r
+            normal = -d
+            point = c - r * d / _norm(d)
+            ineqs.append(_on_arc(where, pairing.feature, feat[3], Q.T * (point - T)))
         elif kind == "vertex":
             if r == 0:
                 raise InputError(f"{where}: a point tip on a vertex has no contact normal; use a rounded pad or a "
@@ -347,6 +370,51 @@ def contact_functions(shape, pairing: ContactPairing, motions, frame=None, disp=
             raise InputError(f"{where}: unsupported feature {pairing.feature!r}")
     eqs.insert(0, ("gap", phi))
     return ContactFunctions(phi, exact, tuple(eqs), tuple(ineqs), tuple(point), tuple(normal))
+
+
+def substitute_values(e, vals: dict, skip=frozenset()):
+    """``e`` with every configuration symbol but ``skip`` replaced by its exact value (angles by cos and sin).
+
+    ``vals`` maps symbols to exact values or :class:`~symclosure.model.quantities.Angle` s
+    (:meth:`~symclosure.model.hand.GraspMatrix.values`).
+    """
+    from symclosure.model.quantities import Angle
+
+    trig, plain = {}, {}
+    for s, v in vals.items():
+        if s in skip:
+            continue
+        if isinstance(v, Angle):
+            trig[sympy.cos(s)], trig[sympy.sin(s)] = v.cos, v.sin
+            plain[s] = v.expr
+        else:
+            plain[s] = v
+    return e.xreplace(trig).xreplace(plain) if trig else e.xreplace(plain)
+
+
+def phalanx_contact(grasp, pairing: ContactPairing, vals: dict) -> tuple:
+    r"""(point, unit normal) of a geometric contact on a phalanx, in the phalanx frame, at the configuration.
+
+    The normal points from the pad into the object (eq. 10); for the force
+    analysis (eq. 12-14) it must be the phalanx normal :math:`y_i`, and the
+    point's first coordinate is then the location :math:`k_i`.
+    """
+    from symclosure.exact.sign import tidy
+    from symclosure.model.fingers import phalanx_frames
+
+    finger = next(f for f in grasp.hand.fingers if f.name == pairing.finger)
+    R, o = phalanx_frames(finger)[pairing.phalanx - 1]
+    cf = grasp.contact_functions[pairing.contact]
+    zero = {d: 0 for d in displacement_symbols(grasp.object.motions).values()}
+
+    def at(v):
+        return sympy.Matrix(v).xreplace(zero).applyfunc(lambda e: tidy(substitute_values(e, vals)))
+
+    R, o = at(R), at(o)
+    p = (R.T * (at(cf.point) - o)).applyfunc(tidy)
+    n = R.T * at(cf.normal)
+    n = (n / sympy.sqrt(n.dot(n))).applyfunc(tidy)
+    return tuple(p), tuple(n)
 
 
 def _show(x) -> str:

@@ -57,6 +57,7 @@ __all__ = [
     "Disc",
     "Ellipse",
     "Ellipsoid",
+    "ArcPolygon",
     "FlatPad",
     "PointTip",
     "Polygon",
@@ -181,6 +182,85 @@ class Polygon(_Shape):
         if i is not None:
             return ("vertex", self.vertices[i], None, None)
         raise _unknown_feature(where, text, f"'edge 1'..'edge {n}' or 'vertex 1'..'vertex {n}'")
+
+
+@dataclass(frozen=True)
+class ArcPolygon(Polygon):
+    r"""A convex polygon whose edges bulge outwards as circular arcs (x-y plane): the object of Fig. 2c.
+
+    ``edge_radius`` is one radius :math:`\rho` for every edge, or one per edge
+    (edge i runs from vertex i to vertex i + 1), ``"inf"`` for a straight edge.
+    Edge i (half-length :math:`h_i`) is the minor arc of radius :math:`\rho_i \ge h_i`
+    through its vertices, centred at :math:`C_i = m_i - \sqrt{\rho_i^2 - h_i^2}\, \hat n_i`
+    (:math:`m_i` the edge's midpoint, :math:`\hat n_i` its outward unit normal): the
+    object's curvature radius at a contact on it is :math:`\rho_i`, where a polygon's is
+    infinite (Fig. 2b). The outline must stay convex at every vertex.
+
+    >>> t = ArcPolygon([[0, 2], ["-sqrt(3)", -1], ["sqrt(3)", -1]], "13/4")
+    >>> t.feature("edge 2", "c")[1]    # the arc below y = -1: its centre 11/4 above it
+    (0, 7/4, 0)
+    >>> ArcPolygon([[0, 2], ["-sqrt(3)", -1], ["sqrt(3)", -1]], "7/4")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: object shape object: edge_radius: the arcs make the outline non-convex at vertex 2; expected a convex object (larger radii)
+    """
+
+    edge_radius: tuple = ()
+
+    def __init__(self, vertices, edge_radius, name: str = "object"):
+        Polygon.__init__(self, vertices, name)
+        where = f"object shape {name}: edge_radius"
+        n = len(self.vertices)
+        given = list(edge_radius) if isinstance(edge_radius, (list, tuple)) else [edge_radius] * n
+        if len(given) != n:
+            raise InputError(f"{where}: {len(given)} radii for {n} edges; expected one radius, or one per edge")
+        radii = []
+        for i, rho in enumerate(given):
+            if isinstance(rho, str) and rho.strip() in ("inf", "oo"):
+                radii.append(None)
+                continue
+            rho = _positive(rho, f"{where}[{i}]" if isinstance(edge_radius, (list, tuple)) else where)
+            d = _sub(self.vertices[(i + 1) % n], self.vertices[i])
+            if sign(4 * rho**2 - _dot(d, d), where) < 0:
+                raise InputError(f"{where} = {rho} is less than half of edge {i + 1} "
+                                 f"(length {sympy.sstr(_tidy(sympy.sqrt(_dot(d, d))))}); no arc of that radius "
+                                 f"joins its vertices")
+            radii.append(rho)
+        object.__setattr__(self, "edge_radius", tuple(radii))
+        for i in range(n):  # convex at vertex i + 1: the outline turns the same way from edge i to edge i + 1
+            t_in, t_out = self._tangent(i, 1), self._tangent((i + 1) % n, 0)
+            if sign(_cross(t_in, t_out)[2] * (1 if self._ccw else -1), where) < 0:
+                raise InputError(f"{where}: the arcs make the outline non-convex at vertex {(i + 1) % n + 1}; "
+                                 f"expected a convex object (larger radii)")
+
+    def _arc(self, i: int):
+        n = len(self.vertices)
+        a, b = self.vertices[i], self.vertices[(i + 1) % n]
+        out = self.outward_normal(i)
+        L = sympy.sqrt(_dot(out, out))
+        unit = tuple(_tidy(x / L) for x in out)
+        rho = self.edge_radius[i]
+        depth = _tidy(sympy.sqrt(rho**2 - _dot(_sub(b, a), _sub(b, a)) / 4))
+        return tuple(_tidy((x + y) / 2 - depth * u) for x, y, u in zip(a, b, unit)), rho, (a, b, unit)
+
+    def _tangent(self, i: int, end: int) -> tuple:
+        """The outline's direction at the start (end = 0) or end (1) of edge i, in the vertices' order."""
+        n = len(self.vertices)
+        a, b = self.vertices[i], self.vertices[(i + 1) % n]
+        if self.edge_radius[i] is None:
+            return _sub(b, a)
+        c, _, _ = self._arc(i)
+        x = _sub(b if end else a, c)
+        turn = (-x[1], x[0], sympy.Integer(0))  # the arc turns about its centre the way the polygon does
+        return turn if self._ccw else tuple(-t for t in turn)
+
+    def feature(self, text, where):
+        n = len(self.vertices)
+        i = _indexed(text, "edge", n, where, "")
+        if i is None or self.edge_radius[i] is None:
+            return Polygon.feature(self, text, where)
+        centre, rho, chord = self._arc(i)
+        return ("arc", centre, rho, chord)
 
 
 @dataclass(frozen=True)
@@ -405,6 +485,7 @@ class Curve(_Shape):
 #: The object shapes a model file may name.
 SHAPE_KINDS = {
     "polygon": (Polygon, {"vertices"}, set()),
+    "arc_polygon": (ArcPolygon, {"vertices", "edge_radius"}, set()),
     "polyhedron": (Polyhedron, {"vertices"}, set()),
     "disc": (Disc, {"radius"}, {"center"}),
     "sphere": (Sphere, {"radius"}, {"center"}),
@@ -418,7 +499,7 @@ SHAPE_KINDS = {
 
 def feature_names(shape) -> str:
     """The features a shape offers (for messages and docs)."""
-    return {Polygon: "edge i, vertex i", Polyhedron: "face i, vertex i", Box: "face +x ... face -z, vertex i",
+    return {Polygon: "edge i, vertex i", ArcPolygon: "edge i (an arc), vertex i", Polyhedron: "face i, vertex i", Box: "face +x ... face -z, vertex i",
             Cylinder: "side, top, bottom", Curve: "t = VALUE"}.get(type(shape), "surface")
 
 
