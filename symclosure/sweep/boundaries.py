@@ -56,6 +56,7 @@ __all__ = [
     "boundary_curves",
     "matrix_boundaries",
     "model_boundaries",
+    "model_boundary_curves",
     "model_matrix_in",
     "parse_range",
 ]
@@ -704,7 +705,7 @@ def model_boundaries(model, name: str, low, high, at=None, *, tan_half: bool = F
                              conditions=evaluate.conditions)
 
 
-def boundary_curves(M, x, y) -> tuple[sympy.Poly, ...]:
+def boundary_curves(M, x, y, conditions=()) -> tuple[sympy.Poly, ...]:
     """The irreducible polynomials in (x, y) whose zero sets bound the verdict regions of M(x, y).
 
     The same minors as in 1-D, over :math:`\\mathbb Q[x, y]`, and the denominators: off
@@ -740,12 +741,57 @@ def boundary_curves(M, x, y) -> tuple[sympy.Poly, ...]:
     r = len(pivots)
     if comb(n, r) > MAX_MINORS:
         raise LimitError(f"{comb(n, r):,} minors of size {r} would be needed, beyond the limit MAX_MINORS = {MAX_MINORS:,}")
-    found = {}
+    polys = list(dens)
     for B in itertools.combinations(range(n), r) if r else ():
         f = sympy.Poly(ring.to_sympy(dM.extract(list(B), list(pivots)).det()), x, y, domain="QQ")
-        for p in [f, *dens] if not f.is_zero else dens:
-            for q, _ in p.factor_list()[1]:
-                if q.total_degree() > 0:
-                    q = q.monic() if q.LC() else q
-                    found.setdefault(tuple(q.terms()), q)
+        if not f.is_zero:
+            polys.append(f)
+    for e in conditions:  # a model's contact and loop checks: where they change sign, feasibility may change
+        num, den = sympy.fraction(sympy.cancel(sympy.together(e)))
+        try:
+            pn, pd = sympy.Poly(num, x, y, domain="QQ"), sympy.Poly(den, x, y, domain="QQ")
+        except (sympy.PolynomialError, sympy.CoercionFailed, sympy.GeneratorsNeeded):
+            raise UnsupportedEntryError(f"a contact or loop check, {_clip(e)}, is not rational in {x}, {y}") from None
+        if not pn.is_zero:
+            polys += [pn, pd]
+    found = {}
+    for p in polys:
+        for q, _ in p.factor_list()[1]:
+            if q.total_degree() > 0:
+                q = q.monic() if q.LC() else q
+                found.setdefault(tuple(q.terms()), q)
     return tuple(sorted(found.values(), key=lambda p: (p.total_degree(), str(p.as_expr()))))
+
+
+def model_boundary_curves(model, x_name: str, y_name: str, at=None) -> tuple[sympy.Poly, ...]:
+    """:func:`boundary_curves` of a model's M over two lengths or positions, its contact and loop checks included.
+
+    >>> from pathlib import Path
+    >>> model_boundary_curves(str(Path(__file__).parents[2] / "derivations" / "fig3c.toml"), "u_x", "x_1")  # M constant
+    ()
+    """
+    from symclosure.model.modelfile import Model, load, parse_assignments
+
+    if not isinstance(model, Model):
+        model = load(str(model))
+    gm = model.matrix
+    names = [str(s) for s in gm.coordinates]
+    for nm in (x_name, y_name):
+        if nm not in names:
+            raise InputError(f"{nm}: not a length or position coordinate of the model; expected one of {', '.join(names)}")
+    if gm.solver is not None:
+        raise UnsupportedEntryError("the model has four-bar fingers whose loops are solved per configuration; "
+                                    "boundary curves do not follow them yet")
+    cfg = model.configuration_with(parse_assignments(at or [], "--at"))
+    cfg[x_name], cfg[y_name] = 0, 0
+    vals = gm.values(cfg)
+    x, y = gm.symbol(x_name), gm.symbol(y_name)
+    vals[x], vals[y] = x, y
+    conditions = []
+    if gm.check_evaluator is not None:
+        E = gm.check_evaluator.exact(vals)
+        conditions += [E[i, 0] for i in range(E.rows)]
+    if gm.closures:
+        C = gm.closure_evaluator.exact(vals)
+        conditions += [C[i, 0] for i in range(C.rows)]
+    return boundary_curves(gm.evaluator.exact(vals), x, y, conditions)

@@ -332,3 +332,14 @@ def test_feasibility_is_bounded_exactly_too():
         ("infeasible", F(-1, 2), 0, True, False), ("undetermined", 0, 0, True, True),
         ("infeasible", 0, F(1, 2), False, True)]
     assert "penetrates" in b.pieces[0].why and "does not touch" in b.pieces[2].why
+
+
+def test_model_boundary_curves(tmp_path):
+    from symclosure.sweep.boundaries import model_boundary_curves
+
+    path = tmp_path / "square.toml"
+    path.write_text(SQUARE)
+    # M depends on s only (the right jaw's torque -s): the one curve is s = 0, whatever x_2.
+    assert [str(p.as_expr()) for p in model_boundary_curves(str(path), "s", "x_2")] == ["s"]
+    with pytest.raises(InputError, match="psi_z: not a length or position coordinate"):
+        model_boundary_curves(str(path), "s", "psi_z")
