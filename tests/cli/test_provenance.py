@@ -236,3 +236,17 @@ def test_a_configuration_the_model_refuses_is_one_line_naming_both(fig3c_report,
     assert status == 2 and err.count("\n") == 1
     assert f"{path}: re-deriving M from {FIG3C} at the report's configuration: " in err
     assert "unknown coordinate 'zz'" in err
+
+
+def test_check_against_the_embedded_m_imports_no_solver(fig3c_report, tmp_path):
+    """`check REPORT` on a rational report runs on the verifier alone: no sympy, FLINT, mpmath, scipy or cdd."""
+    import subprocess
+    import sys
+
+    path = _write(tmp_path, fig3c_report)
+    code = ("import sys; from symclosure.cli import main; status = main(['check', sys.argv[1]]); "
+            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('sympy', 'flint', 'mpmath', 'scipy', 'cdd')); "
+            "print(status, heavy)")
+    r = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines()[-1] == "0 []"
