@@ -62,13 +62,40 @@ def _blocks(A, n: int, r: int, basic: list[int]):
     return W, U, L
 
 
+_CACHE: dict = {}  # the blocks of the current basis, per solve_lp call (cleared there)
+
+
+def _block(A, L, W, transpose: bool):
+    """A_LW (or its transpose) as an fmpz_mat, kept while the basis stays."""
+    key = (tuple(L), tuple(W), transpose)
+    blk = _CACHE.pop(key, None)  # least recently used first: A itself stays
+    if blk is None:
+        other = _CACHE.get((key[0], key[1], not transpose))
+        blk = other.transpose() if other is not None else submatrix(A, L, W)
+        if transpose and other is None:
+            blk = blk.transpose()
+        while len(_CACHE) >= 16:
+            _CACHE.pop(next(iter(_CACHE)))
+    _CACHE[key] = blk
+    return blk
+
+
+def _times(A, rows, W, v, transpose: bool = False) -> list:
+    """``A_{rows,W} v`` (or ``A_{rows,W}^T v``) exactly, by one FLINT product."""
+    rows = list(rows)
+    if not rows or not W:
+        return [flint.fmpq(0)] * (len(W) if transpose else len(rows))
+    blk = _block(A, rows, W, transpose)
+    out = flint.fmpq_mat(blk) * flint.fmpq_mat(len(v), 1, [fmpq(x) for x in v])
+    return [out[k, 0] for k in range(out.nrows())]
+
+
 def _solve(A, L, W, rhs: list) -> list | None:
     """x with ``A_LW x = rhs`` exactly (None if singular)."""
     if not W:
         return []
-    blk = submatrix(A, L, W)
     try:
-        X = solve_columns(blk, flint.fmpq_mat(len(L), 1, [fmpq(v) for v in rhs]))
+        X = solve_columns(_block(A, L, W, False), flint.fmpq_mat(len(L), 1, [fmpq(v) for v in rhs]))
     except ZeroDivisionError:
         return None
     return [X[k, 0] for k in range(len(W))]
@@ -78,9 +105,8 @@ def _solve_t(A, L, W, rhs: list) -> list | None:
     """y with ``A_LW^T y = rhs`` exactly (None if singular)."""
     if not W:
         return []
-    blk = submatrix(A, L, W).transpose()
     try:
-        X = solve_columns(blk, flint.fmpq_mat(len(W), 1, [fmpq(v) for v in rhs]))
+        X = solve_columns(_block(A, L, W, True), flint.fmpq_mat(len(W), 1, [fmpq(v) for v in rhs]))
     except ZeroDivisionError:
         return None
     return [X[k, 0] for k in range(len(L))]
@@ -101,8 +127,9 @@ def _primal(A, n, r, blocks, at_upper) -> dict | None:
     if xW is None:
         return None
     x = dict(zip(W, xW))
-    for i, j in U.items():  # row i: A_iW x_W - x_j = b_i
-        x[j] = sum((A[i][w] * v for w, v in zip(W, xW)), flint.fmpq(0)) - b[i]
+    Ur = list(U)
+    for i, v in zip(Ur, _times(A, Ur, W, xW)):  # row i: A_iW x_W - x_j = b_i
+        x[U[i]] = v - b[i]
     return x
 
 
@@ -112,7 +139,8 @@ def _duals(A, n, r, blocks) -> list | None:
     y = [flint.fmpq(0)] * n
     for i, j in U.items():
         y[i] = flint.fmpq(-1 if j < r + n else 0)
-    rhs = [-sum((A[i][w] * y[i] for i in U), flint.fmpq(0)) for w in W]
+    Ur = list(U)
+    rhs = [-v for v in _times(A, Ur, W, [y[i] for i in Ur], True)]
     yL = _solve_t(A, L, W, rhs)
     if yL is None:
         return None
@@ -128,7 +156,8 @@ def _row_of_inverse(A, n, r, blocks, p) -> list | None:
     for i, j in U.items():
         if j == p:
             rho[i] = flint.fmpq(-1)
-    rhs = [(1 if w == p else 0) - sum((A[i][w] * rho[i] for i in U), flint.fmpq(0)) for w in W]
+    Ur = list(U)
+    rhs = [(1 if w == p else 0) - v for w, v in zip(W, _times(A, Ur, W, [rho[i] for i in Ur], True))]
     rL = _solve_t(A, L, W, rhs)
     if rL is None:
         return None
@@ -182,17 +211,20 @@ def _dual_simplex(A, n, r, basis: Basis, max_pivots: int) -> Basis | None:
             return None
         basic = set(basis.basic)
         best, q = None, None
+        At_rho = _times(A, range(n), range(r), rho, True)
+        At_y = _times(A, range(n), range(r), y, True)
         for j in range(r + 2 * n):
             if j in basic:
                 continue
-            a = _dot_column(A, n, r, j, rho)  # x_p changes by -a per unit of x_j
+            a = At_rho[j] if j < r else -rho[(j - r) % n]  # x_p changes by -a per unit of x_j
             if a == 0:
                 continue
             if j >= r:
                 up = j not in basis.at_upper  # x_j can only rise from 0 (or fall from 1)
                 if (a < 0) != (up == low):
                     continue
-            ratio = abs(_reduced_cost(A, n, r, j, y) / a)
+            d = -At_y[j] if j < r else (1 if j < r + n else 0) + y[(j - r) % n]
+            ratio = abs(d / a)
             if best is None or ratio < best:
                 best, q = ratio, j
         if q is None:
@@ -212,8 +244,9 @@ def _direction(A, n, r, blocks, q) -> dict | None:
     if aW is None:
         return None
     alpha = dict(zip(W, aW))
-    for i, j in U.items():
-        alpha[j] = sum((A[i][w] * v for w, v in zip(W, aW)), flint.fmpq(0)) - a[i]
+    Ur = list(U)
+    for i, v in zip(Ur, _times(A, Ur, W, aW)):
+        alpha[U[i]] = v - a[i]
     return alpha
 
 
@@ -231,6 +264,14 @@ def solve_lp(A, n: int, r: int, start: Basis | None = None, max_pivots: int = 20
     >>> [x[1 + i] for i in range(2)], [int(v) for v in y]
     ([0, 0], [-1, -1])
     """
+    _CACHE.clear()
+    try:
+        return _solve_lp(A, n, r, start, max_pivots)
+    finally:
+        _CACHE.clear()
+
+
+def _solve_lp(A, n: int, r: int, start: Basis | None, max_pivots: int):
     basis = None
     if start is not None:
         blocks = _blocks(A, n, r, start.basic)
@@ -253,13 +294,14 @@ def solve_lp(A, n: int, r: int, start: Basis | None = None, max_pivots: int = 20
         if y is None:
             return None  # a singular basis: a bug, never a verdict
         basic = set(basis.basic)
-        # reduced costs d_j = c_j - a_j^T y
+        # reduced costs d_j = c_j - a_j^T y; for the w's, one product A^T y
+        Aty = _times(A, range(n), range(r), y, True)
         best, q, sigma = None, None, 0
         for j in range(r + 2 * n):
             if j in basic:
                 continue
             if j < r:
-                d = -sum((A[i][j] * y[i] for i in range(n)), flint.fmpq(0))
+                d = -Aty[j]
                 if d == 0:
                     continue
                 s = 1 if d > 0 else -1
