@@ -150,7 +150,7 @@ def main() -> None:
         r = _child(["--case", "sarah", "--points", str(scaled(1_000)), "--workers", "2"])
         print(line(r, 1_000, 20) + f"; {_load()}")
     if 3 in only:
-        n = scaled(200)
+        n = max(20, scaled(200))
         print(f"3. parallel efficiency, Fig. 3d, {n} points")
         one = _child(["--case", "fig3d", "--points", str(n), "--workers", "1"])
         two = _child(["--case", "fig3d", "--points", str(n), "--workers", "2"])
@@ -165,7 +165,7 @@ def main() -> None:
               f"{big['peak_rss_mb']:.0f} MB ({big['run_s']:.1f} s): "
               f"{100 * (big['peak_rss_mb'] / small['peak_rss_mb'] - 1):+.1f} % [goal within 10 %]")
     if 5 in only:
-        n = max(4, scaled(40))
+        n = max(10, scaled(40))
         print(f"5. the same Fig. 3d points as a plain Python loop over certify ({n} points, 1 process)")
         for case in ("loop-reload", "loop-once"):
             r = _child(["--case", case, "--points", str(n)])

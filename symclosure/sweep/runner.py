@@ -20,6 +20,7 @@ import json
 import multiprocessing
 import os
 import re
+import signal
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
@@ -47,6 +48,12 @@ def run_chunk(spec, k: int, points: range) -> tuple[int, list, str]:
     return k, rows, "".join(lines)
 
 
+def _worker_init() -> None:
+    """In a pool worker: Ctrl-C is the parent's to handle (it stops the workers); SIGTERM ends quietly."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def _context():
     try:  # fork: the workers inherit the derived model (no import, no derivation)
         return multiprocessing.get_context("fork")
@@ -68,7 +75,7 @@ def run_chunks(spec, store, todo: list[int], *, workers: int = 1, dask=None, on_
     tries = {k: 0 for k in todo}
     left = list(todo)
     while left:
-        pool = ProcessPoolExecutor(max_workers=workers, mp_context=_context())
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=_context(), initializer=_worker_init)
         futures = {}
         try:
             for k in left:
@@ -88,8 +95,12 @@ def run_chunks(spec, store, todo: list[int], *, workers: int = 1, dask=None, on_
                         on_done(len(rows))
         except BrokenProcessPool:
             pass
-        finally:
-            pool.shutdown(wait=True, cancel_futures=True)
+        except BaseException:  # Ctrl-C, SIGTERM, an error: stop the workers now, keep the written chunks
+            for proc in list((getattr(pool, "_processes", None) or {}).values()):  # the stdlib keeps no public list
+                proc.terminate()
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown(wait=True, cancel_futures=True)
         for k in left:
             tries[k] += 1
             if tries[k] > RETRIES:

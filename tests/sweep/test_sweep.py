@@ -196,3 +196,20 @@ def test_dask_reruns_the_chunks_of_a_worker_that_dies(reference, tmp_path):
         cluster.close()
     assert killed
     pd.testing.assert_frame_equal(df, reference[0])
+
+
+def test_ctrl_c_stops_the_workers_and_keeps_the_chunks(tmp_path):
+    d = tmp_path / "chunks"
+    args = _cli("sweep", str(MODEL), "--vary", "u_x=-1/10..1/10:40", "--at", FOLLOW[0], "--at", FOLLOW[1],
+                "--workers", "2", "--resume", str(d))
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline and not list(d.glob("chunk-*.json")) and proc.poll() is None:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole process group
+    _out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130 and err.decode().strip().splitlines()[-1] == "symclosure: interrupted"
+    time.sleep(1)
+    with pytest.raises(ProcessLookupError):  # no worker left behind
+        os.killpg(proc.pid, 0)
+    assert list(d.glob("chunk-*.json"))
