@@ -518,8 +518,8 @@ def _scaled_certification(info, scaling, columns, rows, method):
     if free_cone is not None:
         cone = FreeCone(lineality=tuple(cols(v) for v in free_cone.lineality), rays=tuple(cols(v) for v in free_cone.rays))
     notes = (
-        "rows scaled by r = [" + ", ".join(map(str, r)) + "], columns by c = [" + ", ".join(map(str, c)) + "]",
-        "scaled matrix diag(r) M diag(c) = " + str([[str(x) for x in row] for row in M1]),
+        "rows scaled by r = (" + ", ".join(map(str, r)) + "), columns by c = (" + ", ".join(map(str, c)) + ")",
+        "scaled matrix diag(r) M diag(c), by rows: " + "; ".join("(" + ", ".join(map(str, row)) + ")" for row in M1),
     )
     return Certification(
         verdict=verdict,
