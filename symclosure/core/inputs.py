@@ -40,8 +40,12 @@ def _check_mode(rationalize) -> None:
                      f"maximum denominator, an integer >= 1 (Fraction.limit_denominator)")
 
 
+def _sympy_float(x) -> bool:
+    return type(x).__module__.startswith("sympy") and type(x).__name__ == "Float"
+
+
 def _is_float(x) -> bool:
-    if isinstance(x, float):
+    if isinstance(x, float) or _sympy_float(x):
         return True
     dtype = getattr(x, "dtype", None)  # a NumPy scalar
     return dtype is not None and getattr(dtype, "kind", "") == "f" and getattr(x, "ndim", 1) == 0
@@ -59,10 +63,18 @@ def rationalize_value(x, rationalize, where: str = "value"):
     """
     if not _is_float(x):
         return x
-    f = float(x)
-    if not math.isfinite(f):
-        raise InputError(f"{where}: {f!r} is not finite; expected a finite float to rationalise")
-    exact = Fraction(f)
+    if _sympy_float(x):  # its own binary value, at its own precision
+        if not x.is_finite:
+            raise InputError(f"{where}: {x} is not finite; expected a finite float to rationalise")
+        import sympy
+
+        q = sympy.Rational(x)
+        exact = Fraction(int(q.p), int(q.q))
+    else:
+        f = float(x)
+        if not math.isfinite(f):
+            raise InputError(f"{where}: {f!r} is not finite; expected a finite float to rationalise")
+        exact = Fraction(f)
     return exact if rationalize == "exact" else exact.limit_denominator(int(rationalize))
 
 
@@ -91,8 +103,10 @@ def rationalize_matrix(M, rationalize):
         rows = M.tolist() if kind != "O" else [list(r) for r in M]
     elif isinstance(M, (list, tuple)):
         rows = M
+    elif type(M).__module__.startswith("sympy") and hasattr(M, "tolist") and hasattr(M, "shape"):
+        rows = M.tolist()  # a sympy Matrix: its Float entries
     else:
-        return M, None  # a sympy Matrix (no Python floats) or something exact_matrix refuses by name
+        return M, None  # something exact_matrix refuses by name
     count = 0
     out = []
     for i, row in enumerate(rows):

@@ -189,3 +189,17 @@ def test_the_derived_matrix_of_a_grasp_equals_the_builder_s_matrix():
     gm = constraint_matrix(grasp)
     r = certify(grasp)
     assert [[Fraction(int(x)) for x in gm.matrix.row(i)] for i in range(gm.matrix.rows)] == [list(x) for x in r.matrix]
+
+
+def test_sympy_floats_are_rationalised_at_their_own_precision():
+    import sympy
+
+    tenth = sympy.Float("0.1", 50)  # 50 digits: its binary value is not the double's
+    M = sympy.Matrix([[1, -tenth], [-1, tenth]])
+    with pytest.raises(FloatInputError, match="rationalize="):
+        certify(M)
+    r = certify(M, rationalize="exact")
+    assert r.matrix[0][1] == -Fraction(int(sympy.Rational(tenth).p), int(sympy.Rational(tenth).q))
+    assert r.matrix[0][1] != -Fraction(0.1) and r.verdict is Verdict.UNDETERMINED
+    assert certify(M, rationalize=100).matrix[0][1] == Fraction(-1, 10)
+    assert "2 float entries" in r.rationalized
