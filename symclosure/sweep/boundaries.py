@@ -467,21 +467,23 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
     name : str
         How x is written in the output (default ``str(x)``).
     evaluate : callable, optional
-        ``evaluate(v)`` gives the exact matrix at x = v (a rational or an algebraic
-        sympy number) that is certified; by default M with x replaced by v. A model
-        passes its own (contacts and loop closures checked); InputError from it marks
-        the point infeasible.
+        ``evaluate(v)`` gives the exact matrix at a rational x = v that is certified; by
+        default M with x replaced by v. A model passes its own (contacts checked, loops
+        closed); InputError from it marks the point infeasible. At every rational point
+        its matrix must equal M(v).
     at_roots : bool
-        Whether M itself is the matrix at every x (no model check depends on x). Then,
-        where ``evaluate`` cannot be certified at an irrational root r of p, M(r) is
-        rebuilt in Q(r): each entry reduced modulo p (so an entry that
-        vanishes at r is exactly 0), then r written by radicals (degree up to 4, when
-        sympy's radical root is real and is proved to lie in r's isolating interval).
-    conditions : sequence of sympy expressions in x
-        What ``evaluate`` checks besides M (a model's contact gaps, which must be 0 or
-        >= 0, and loop closures): their numerators and denominators join the candidate
-        polynomials, so that each one has one sign on every open interval and the
-        interval's interior point decides feasibility for all of it.
+        At an irrational root r of p, M(r) is certified with r substituted; if that
+        fails and ``at_roots`` (the default), M(r) is rebuilt in Q(r): each entry reduced
+        modulo p (so an entry that vanishes at r is exactly 0), then r written by radicals
+        (degree up to 4, when sympy's radical root is real and is proved to lie in r's
+        isolating interval).
+    conditions : sequence of sympy expressions in x, or of (expression, kind, label)
+        What ``evaluate`` checks besides M (a model's contact gaps, kind "eq": = 0; side
+        conditions, "ge": >= 0; loop closures, "eq"). Their numerators and denominators
+        join the candidate polynomials, so that each has one sign on every open interval
+        and the interval's interior point decides feasibility for all of it; at an
+        irrational root each is decided exactly (p divides it, or refine r's interval
+        until it has no root there).
     """
     from symclosure.exact.parse import parse_exact
 
@@ -496,7 +498,8 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
     evaluate = evaluate or _default_evaluate(M, x)
     rows, dens = _polynomial_rows(M, x)
     _r, _J, minors = _minors(rows, M.shape[1])
-    feasibility = _condition_polys(conditions, x)
+    checks = [c if isinstance(c, tuple) else (c, "eq", sympy.sstr(c)) for c in conditions]
+    feasibility = _condition_polys([c[0] for c in checks], x)
     factors = _factors(minors + [_to_flint(d) for d in dens] + feasibility, x)
     den_factors = {tuple(p.all_coeffs()) for p in _factors([_to_flint(d) for d in dens], x)}
     roots = []
@@ -509,14 +512,10 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
         expr = pt.expr if isinstance(pt, _Root) else pt
         if isinstance(pt, _Root) and tuple(pt.p.all_coeffs()) in den_factors:
             full.append([expr, expr, True, True, UNDEFINED, (), "a denominator of M vanishes"])
+        elif isinstance(pt, _Root) and not pt.rational:
+            full.append([expr, expr, True, True, *_decide_at_root(M, x, pt, checks, at_roots)])
         else:
-            v, why = _decide(evaluate, expr, M, x)
-            if v == CANNOT_DECIDE and at_roots and isinstance(pt, _Root):
-                reduced = _reduced_at(M, x, pt)
-                if reduced is not None:
-                    v2, why2 = _decide(lambda _v: reduced, expr)
-                    if v2 != CANNOT_DECIDE:
-                        v, why = v2, ""
+            v, why = _decide(evaluate, pt.a if isinstance(pt, _Root) else pt, M, x)
             full.append([expr, expr, True, True, v, (expr,), why])
         if k + 1 < len(points):
             q = _between(pt, points[k + 1])
@@ -573,6 +572,44 @@ def _reduced_at(M, x, r: _Root):
         out.append(sympy.expand(n_r.as_expr().xreplace({x: c})) / sympy.expand(d_r.as_expr().xreplace({x: c}))
                    if not n_r.is_zero else sympy.Integer(0))
     return sympy.Matrix(M.shape[0], M.shape[1], out)
+
+
+def _sign_at_root(f: sympy.Poly, r: _Root, steps: int = 1000) -> int | None:
+    """The exact sign of the polynomial f at the irrational root r of the irreducible p.
+
+    f(r) = 0 exactly when p divides f; otherwise r's isolating interval is refined until f
+    has no root in it, and f's sign there is its sign at r. None if ``steps`` do not suffice.
+    """
+    if f.is_zero or f.rem(r.p).is_zero:
+        return 0
+    for _ in range(steps):
+        if f.count_roots(r.a, r.b) == 0:
+            return int(sympy.sign(f.eval((r.a + r.b) / 2)))
+        r.refine()
+    return None
+
+
+def _decide_at_root(M, x, r: _Root, checks, at_roots: bool):
+    """(verdict, where, why) at an irrational root r: the checks' signs exactly, then M(r) certified."""
+    for e, kind, label in checks:
+        num, den = sympy.fraction(sympy.cancel(sympy.together(e)))
+        sn = _sign_at_root(sympy.Poly(num, x, domain="QQ"), r)
+        sd = _sign_at_root(sympy.Poly(den, x, domain="QQ"), r)
+        if sn is None or sd is None:
+            return CANNOT_DECIDE, (), f"the sign of the check {label} was not proved there"
+        if sd == 0:
+            return UNDEFINED, (), f"the check {label} divides by zero there"
+        sg = sn * sd
+        if (kind == "eq" and sg != 0) or (kind == "ge" and sg < 0):
+            return INFEASIBLE, (r.expr,), f"{label} fails there (sign {sg:+d})"
+    v, why = _decide(_default_evaluate(M, x), r.expr)
+    if v == CANNOT_DECIDE and at_roots:
+        reduced = _reduced_at(M, x, r)
+        if reduced is not None:
+            v2, _why2 = _decide(lambda _v: reduced, r.expr)
+            if v2 != CANNOT_DECIDE:
+                v, why = v2, ""
+    return v, (r.expr,), why
 
 
 def _condition_polys(conditions, x) -> list:
@@ -665,30 +702,20 @@ def model_matrix_in(model, name: str, at=None, *, tan_half: bool = False):
     if gm.closures:  # loop closures: = 0
         C = gm.closure_evaluator.exact(vals)
         conditions += [C[i, 0] for i in range(C.rows)]
-        labels += [(cname, "eq", f"{cname} closes") for cname, _ in gm.closures]
-    conditions = [c for c in conditions if t in c.free_symbols] if conditions else []
+        labels += [(cname, "closure", f"{cname} closes") for cname, _ in gm.closures]
+    conditions = [(e, kind, f"contact {contact}: {text}" if kind != "closure" else text)
+                  for e, (contact, kind, text) in zip(conditions, labels)]
+    conditions = [(e, "eq" if kind == "closure" else kind, label) for e, kind, label in conditions
+                  if t in e.free_symbols]
 
     def evaluate(v):
+        """M at a rational value through the model (contacts checked, loops closed)."""
         cfg = dict(config)
-        if not angle:
-            cfg[name] = v
-            return gm.at(cfg)
-        if isinstance(v, sympy.Rational):
-            cfg[name] = f"tan_half:{v}"
-            return gm.at(cfg)
-        if labels:  # an irrational half-tangent: the same checks, on the expressions in t, exactly
-            from symclosure.exact.sign import sign
-
-            every = list(gm.check_evaluator.exact(vals)) if gm.check_evaluator is not None else []
-            every += list(gm.closure_evaluator.exact(vals)) if gm.closures else []
-            for (contact, kind, text), e in zip(labels, every):
-                sg = sign(e.xreplace({t: v}), f"contact {contact}: {text}")
-                if (kind == "eq" and sg != 0) or (kind == "ge" and sg < 0):
-                    raise InputError(f"contact {contact}: {text} fails at {name} = 2*atan({_show(v)})")
-        return M.xreplace({t: v})
+        cfg[name] = f"tan_half:{v}" if angle else v
+        return gm.at(cfg)
 
     evaluate.checked = bool(labels)  # whether the model checks contacts or loops at each configuration
-    evaluate.conditions = conditions
+    evaluate.conditions = conditions  # (expression in t, "eq" or "ge", label): checked exactly at irrational roots
     return M, t, (f"tan({name}/2)" if angle else name), evaluate
 
 
@@ -701,8 +728,7 @@ def model_boundaries(model, name: str, low, high, at=None, *, tan_half: bool = F
     ``tan_half=True`` and [low, high] bounds its half-angle tangent.
     """
     M, t, shown, evaluate = model_matrix_in(model, name, at, tan_half=tan_half)
-    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate, at_roots=not evaluate.checked,
-                             conditions=evaluate.conditions)
+    return matrix_boundaries(M, t, low, high, name=shown, evaluate=evaluate, conditions=evaluate.conditions)
 
 
 def boundary_curves(M, x, y, conditions=()) -> tuple[sympy.Poly, ...]:

@@ -343,3 +343,21 @@ def test_model_boundary_curves(tmp_path):
     assert [str(p.as_expr()) for p in model_boundary_curves(str(path), "s", "x_2")] == ["s"]
     with pytest.raises(InputError, match="psi_z: not a length or position coordinate"):
         model_boundary_curves(str(path), "s", "psi_z")
+
+
+def test_conditions_are_decided_exactly_at_irrational_roots():
+    # A gap s^2 - 2 that must be 0: only s = sqrt(2) is feasible, where the torque sqrt(2) > 0 closes the grasp.
+    def touching(v):
+        if v**2 - 2 != 0:
+            raise InputError("gap is not 0")
+        return _four_contacts(s).xreplace({s: v})
+    b = matrix_boundaries(_four_contacts(s), s, 0, 2, evaluate=touching, conditions=[(s**2 - 2, "eq", "gap")])
+    assert [(p.verdict, p.low, p.high) for p in b.pieces] == [
+        ("infeasible", 0, sympy.sqrt(2)), ("form-closed", sympy.sqrt(2), sympy.sqrt(2)), ("infeasible", sympy.sqrt(2), 2)]
+    # A side condition s^2 - 2 >= 0: feasible from sqrt(2) on.
+    def evaluate(v):
+        if v**2 - 2 < 0:
+            raise InputError("side fails")
+        return _four_contacts(s).xreplace({s: v})
+    b = matrix_boundaries(_four_contacts(s), s, 0, 2, evaluate=evaluate, conditions=[(s**2 - 2, "ge", "side")])
+    assert b.lines()[0].startswith("infeasible for s in [0, sqrt(2))") and b.lines()[1] == "form-closed for s in [sqrt(2), 2]"
