@@ -233,3 +233,29 @@ def test_one_to_a_negative_power_inside_a_root_is_one():
     # x__rational__mutmut_39 (b == 1 and e < 0 not evaluated): 1**-1 * 10**301 is 10**301, refused
     _root_refused("sqrt(1**-1*10**301)")
     assert parse("sqrt(1**-1*10**299)", {}, "w") == sympy.sqrt(10) * 10**149
+
+
+def test_a_product_of_over_max_digits_digits_is_refused_after_evaluation():
+    # x__digits__mutmut_6 (bits // 4): 10**4300 has 14,285 bits, estimated 4,761 digits, not 3,571
+    _refused("10**3000*10**1300", "'10**3000*10**1300' makes a number of more than MAX_DIGITS = 4000 digits")
+    _refused("1/(10**3000*10**1300)", "makes a number of more than MAX_DIGITS")
+
+
+def test_irrational_and_symbolic_exponents_are_read():
+    # x__screen__mutmut_24 (the root test asked of an exponent that is not rational)
+    x = sympy.Symbol("x")
+    assert parse("2**sqrt(2)", {}, "w") == 2 ** sympy.sqrt(2)
+    assert parse("x**x + 2**x", {"x": x}, "w") == x**x + 2**x
+
+
+def test_the_refusals_of_the_screen_quote_the_text():
+    # x__screen__mutmut_35, 49 (the message echoes None)
+    _refused("sqrt(10**301)", "'sqrt(10**301)' takes a root of a number of more than MAX_ROOT_DIGITS = 300 digits")
+    _refused("cos(pi/(10**7 + 1))", "'cos(pi/(10**7 + 1))' holds an angle p*pi/q with q beyond")
+
+
+@pytest.mark.parametrize("text", ["1 + pi/(10**7 + 1)", "pi/(10**7 + 1) + 1", "pi/(10**7 + 1)", "(pi/(10**7 + 1))**2"])
+def test_a_multiple_of_pi_outside_a_function_is_no_angle(text):
+    # x__screen__mutmut_36 (sums and products screened as angles): pi/10000001 is a number, not an angle
+    value = parse(text, {}, "w")
+    assert value.has(sympy.pi) and not value.has(sympy.cos)
