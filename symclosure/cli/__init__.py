@@ -146,6 +146,14 @@ def main(argv=None) -> int:
     except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM as Terminated
         print("symclosure: interrupted", file=sys.stderr)
         return 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+    except Exception as exc:  # anything else is a bug: one line, the traceback only with -vv
+        logging.getLogger(__name__).debug("traceback of the internal error", exc_info=True)
+        text = " ".join(f"{type(exc).__name__}: {exc}".split())
+        if len(text) > 300:
+            text = text[:300] + f"... ({len(text):,} characters)"
+        print(f"symclosure: INTERNAL ERROR: {text} (a bug: please report it; -vv shows the traceback)",
+              file=sys.stderr)
+        return 70
     finally:
         undo_logging()
         for signum, previous in handlers.items():
