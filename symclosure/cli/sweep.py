@@ -38,6 +38,8 @@ def add_arguments(p) -> None:
                    help="draw the verdicts (a strip with the margin in 1-D, a map in 2-D)")
     p.add_argument("--resume", default=None, metavar="DIR",
                    help="keep the finished chunks in DIR; run again with it to skip the points already done")
+    p.add_argument("--no-margin", dest="margin", action="store_false",
+                   help="skip the certified margin (it costs about 40 %% of a point on irrational M)")
     p.add_argument("--method", choices=("auto", "exact"), default="auto",
                    help="auto: a float LP proposes, exact code verifies (default); exact: cdd.gmp LPs only")
 
@@ -65,7 +67,8 @@ def run(args) -> int:
     workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
     if not 1 <= workers <= 256:
         raise InputError(f"--workers {workers}: expected a whole number from 1 to 256")
-    spec, _model = plan(args.file, args.vary, parameters=args.param, at=args.at, order=args.order, method=args.method)
+    spec, _model = plan(args.file, args.vary, parameters=args.param, at=args.at, order=args.order, method=args.method,
+                        margin=args.margin)
     if pic is not None and len(spec.grid.axes) > 2:
         raise InputError(f"--plot {args.plot}: a picture shows 1 or 2 varied names, this sweep has "
                          f"{len(spec.grid.axes)}")

@@ -49,7 +49,7 @@ def _axes(grid) -> tuple:
 
 
 def plan(model, grid, *, parameters=None, at=None, order: int = 2, method: str = "auto",
-         series_order: int | None = None) -> tuple[SweepSpec, object]:
+         series_order: int | None = None, margin: bool = True) -> tuple[SweepSpec, object]:
     """The checked :class:`~symclosure.sweep.point.SweepSpec` of a sweep and the model (parameters applied).
 
     Raises
@@ -102,7 +102,7 @@ def plan(model, grid, *, parameters=None, at=None, order: int = 2, method: str =
     g = Grid(axes, pnames)
     check_memory(len(g), f"{path}: sweep")
     spec = SweepSpec(text, path, g, params, fixed, order, method,
-                     limits.SERIES_ORDER if series_order is None else series_order)
+                     limits.SERIES_ORDER if series_order is None else series_order, bool(margin))
     return spec, m
 
 
@@ -125,7 +125,7 @@ def _check_fixed(path, name, value, names, gm) -> None:
 
 
 def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int = 1, dask=None, resume=None,
-          reports=None, progress: bool = False, method: str = "auto"):
+          reports=None, progress: bool = False, method: str = "auto", margin: bool = True):
     """Certify a model at every point of an exact grid.
 
     Parameters
@@ -150,6 +150,9 @@ def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int
         Write the full report of every point there, one JSON object a line, in grid order.
     progress : bool
         A progress bar with ETA on standard error (only if it is a terminal).
+    margin : bool
+        Compute the certified margin at each point (default; ``False`` leaves the column empty
+        and saves its time, about 40 % of a point on irrational M).
 
     Returns
     -------
@@ -158,7 +161,7 @@ def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int
         (for plots), ``status``, ``order``, ``path``, ``margin`` (exact text; None while
         :mod:`symclosure.core.margin` is absent), ``margin_float``, ``reason``, ``digest``.
     """
-    spec, m = plan(model, grid, parameters=parameters, at=at, order=order, method=method)
+    spec, m = plan(model, grid, parameters=parameters, at=at, order=order, method=method, margin=margin)
     return run_plan(spec, m, workers=workers, dask=dask, resume=resume, reports=reports, progress=progress)
 
 

@@ -45,6 +45,7 @@ class SweepSpec:
     order: int = 2
     method: str = "auto"
     series_order: int = 4
+    margin: bool = True  # the certified margin at each point (about 40 % of a point's time on irrational M)
 
     @property
     def model_sha256(self) -> str:
@@ -54,7 +55,7 @@ class SweepSpec:
         """What identifies the sweep (a resumed sweep must match it exactly)."""
         return {"model": self.path, "model_sha256": self.model_sha256, "grid": self.grid.to_json(),
                 "parameters": dict(sorted(self.parameters.items())), "at": dict(sorted(self.at.items())),
-                "order": self.order, "method": self.method, "series_order": self.series_order}
+                "order": self.order, "method": self.method, "series_order": self.series_order, "margin": self.margin}
 
 
 _MODELS: dict = {}  # per process: (model sha256, parameters) -> Model, the last few
@@ -186,7 +187,7 @@ def _decide(spec: SweepSpec, model, M, gm, assignments) -> dict:
     verdict = result.verdict.value
     out.update(status=verdict, order=1)
     try:
-        m = _margin(result)
+        m = _margin(result) if spec.margin else None
     except InputError as exc:  # irrational M: no exact margin LP over its field (docs/margins.rst)
         out["margin"] = {"value": None, "reason": str(exc)}
     else:

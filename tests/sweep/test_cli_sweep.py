@@ -104,3 +104,9 @@ def test_a_progress_bar_on_a_terminal(monkeypatch):
     monkeypatch.setattr(sys, "stderr", term)
     symclosure.sweep(FIG3C, ["x_1=0..1:3"], progress=True)
     assert "sweep" in term.getvalue() and "3/3" in term.getvalue()
+
+
+def test_no_margin_leaves_the_column_empty(capsys):
+    assert main(["sweep", FIG3C, "--vary", "x_1=0..1:2", "--workers", "1", "--no-margin"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split() for line in lines[2:]] == [["0", "form-closed", "1", "<NA>"], ["1", "form-closed", "1", "<NA>"]]
