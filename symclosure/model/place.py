@@ -41,6 +41,7 @@ import sympy
 
 from symclosure.errors import InputError
 from symclosure.exact.sign import sign, tidy
+from symclosure.model.geometry import substitute_values
 from symclosure.model.quantities import Angle
 
 __all__ = ["Placement", "place", "place_assignments"]
@@ -81,20 +82,6 @@ def _value_text(v) -> str:
     if isinstance(v, Angle):
         return f"tan_half:{v.tan_half}"
     return sympy.sstr(v)
-
-
-def _substitute(e, vals: dict, skip: set):
-    """``e`` with every configuration symbol but ``skip`` replaced by its exact value (angles by cos/sin)."""
-    trig, plain = {}, {}
-    for s, v in vals.items():
-        if s in skip:
-            continue
-        if isinstance(v, Angle):
-            trig[sympy.cos(s)], trig[sympy.sin(s)] = v.cos, v.sin
-            plain[s] = v.expr
-        else:
-            plain[s] = v
-    return e.xreplace(trig).xreplace(plain) if trig else e.xreplace(plain)
 
 
 def _unknowns(gm, model, names, pre: str) -> list:
@@ -149,6 +136,23 @@ def _candidates(eqs, unknowns, angles, pre: str, what: str) -> list[dict]:
     return out
 
 
+def _without_radicals(e, unknowns: set, most: int = 4):
+    """A polynomial multiple of ``e`` without square roots of the unknowns: ``a + b sqrt(c)`` becomes
+    ``a^2 - b^2 c``. Its roots include every root of ``e`` (the extra ones are refused by the exact check)."""
+    e = sympy.numer(sympy.together(e))
+    for _ in range(most):
+        rads = sorted((p for p in e.atoms(sympy.Pow) if p.exp == sympy.Rational(1, 2) and p.base.free_symbols & unknowns),
+                      key=sympy.default_sort_key)
+        if not rads:
+            break
+        r = rads[0]
+        e = sympy.expand(e)
+        b = e.coeff(r)
+        a = sympy.expand(e - b * r)
+        e = sympy.numer(sympy.together(sympy.expand(a**2 - b**2 * r.base)))
+    return e
+
+
 def _angle_from_tan_half(t):
     return Angle.from_tan_half(t) if t.is_Rational else 2 * sympy.atan(t)
 
@@ -160,6 +164,7 @@ def _solve(system, unknowns, ts, pre: str, what: str, solve_for=None) -> list[di
         return [{}] if all(sign(e, f"{pre}--place {what}: a gap") == 0 for e in system) else []
     if not system:
         raise InputError(f"{pre}--place {what}: no gap depends on the unknowns at x = pi")
+    system = [_without_radicals(e, set(solve_for)) for e in system]
     try:
         roots = sympy.solve(system, solve_for, dict=True)
     except (NotImplementedError, ValueError) as exc:
@@ -223,7 +228,7 @@ def place(model, unknowns, assignments: dict | None = None) -> Placement:
     eqs, names = [], []
     for c in grasp.pairings:
         cf = grasp.contact_functions[c.name]
-        phi = _substitute(cf.phi.xreplace(zero), start, set(syms))
+        phi = substitute_values(cf.phi.xreplace(zero), start, set(syms))
         if phi.free_symbols & set(syms):
             eqs.append(phi)
             names.append(c.name)
@@ -260,10 +265,10 @@ def _closes(grasp, names, vals, zero, pre: str) -> bool:
         cf = grasp.contact_functions[name]
         where = f"{pre}--place: contact {name}"
         for text, e in cf.equalities:
-            if sign(tidy(_substitute(e.xreplace(zero), vals, set())), f"{where}: {text}") != 0:
+            if sign(tidy(substitute_values(e.xreplace(zero), vals, set())), f"{where}: {text}") != 0:
                 return False
         for text, e in cf.inequalities:
-            if sign(tidy(_substitute(e.xreplace(zero), vals, set())), f"{where}: {text}") < 0:
+            if sign(tidy(substitute_values(e.xreplace(zero), vals, set())), f"{where}: {text}") < 0:
                 return False
     return True
 
