@@ -379,3 +379,42 @@ def test_audit_paper_a_seed_that_is_a_directory(tmp_path):
 def test_audit_paper_an_unknown_claim():
     err = _assert_refusal(["audit-paper", "--only", "NOPE"], "symclosure/paper/claims.toml")
     assert "'NOPE'" in err
+
+
+# -- limits (LimitError): each names the file and the limit -----------------------------------------
+def test_an_input_over_the_size_limit(tmp_path, monkeypatch, reports):
+    from symclosure import limits
+    from symclosure.verify import inputs
+
+    f = _write(tmp_path, "m.json", '{"M": [[1, -1], [2, -2]]}')
+    monkeypatch.setattr(limits, "MAX_INPUT_BYTES", 10)
+    err = _assert_refusal(["certify", f], f)
+    assert "MAX_INPUT_BYTES" in err
+    monkeypatch.setattr(inputs, "MAX_FILE_BYTES", 10)
+    err = _assert_refusal(["check", reports / "order1.json", "--matrix", f], reports / "order1.json")
+    assert "MAX_FILE_BYTES" in err
+
+
+def test_a_matrix_over_the_row_limit(tmp_path, monkeypatch):
+    from symclosure import limits
+
+    monkeypatch.setattr(limits, "MAX_ROWS", 2)
+    f = _write(tmp_path, "m.json", '{"M": [[1], [2], [-3]]}')
+    err = _assert_refusal(["certify", f], f)
+    assert "MAX_ROWS" in err
+
+
+@pytest.mark.parametrize("entry, needle", [
+    ("2**100000", "raises to a power beyond"),
+    ("cos(2*pi/1000000007) - 2", "denominator over the limit"),
+])
+def test_an_entry_beyond_an_exact_limit(tmp_path, entry, needle):
+    f = _write(tmp_path, "m.json", json.dumps({"M": [[entry, "1"], ["-1", "-1"]]}))
+    err = _assert_refusal(["certify", f], f)
+    assert needle in err
+
+
+def test_certify_a_system_with_a_step_of_too_many_digits(tmp_path):
+    f = _write(tmp_path, "s.toml", _sub(SYSTEM, "[at]", '[heuristic]\nstep = "1e-40"\n[at]'))
+    err = _assert_refusal(["certify", f, "--heuristic"], f)
+    assert "MAX_STEP_DIGITS" in err
