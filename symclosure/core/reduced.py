@@ -47,12 +47,12 @@ def scaled_floats(M) -> np.ndarray:
     return np.array(out, dtype=float)
 
 
-def _c_floats(M, R, J) -> np.ndarray | None:
+def _c_floats(M, R, J, prec: int = 0) -> np.ndarray | None:
     """Floats of ``C = M_J M_RJ^{-1}`` (n x r), close to the exact values; None if M_RJ is singular.
 
     Floats only propose, so C need not be exact. ``C_R = I`` exactly; the other
     rows come from FLINT's ball-arithmetic LU (Arb, ``algorithm="approx"``) at
-    128 bits, with a few rows of R solved too as a test of accuracy: when they
+    ``prec`` bits (128 by default), with a few rows of R solved too as a test of accuracy: when they
     miss ``e_k`` by more than 1e-12, the precision grows by what was missed (to
     1024 bits; an exact solve beyond). An exact C (rationals of thousands of
     digits: 11 s at 200 x 300) was the cost of this step before.
@@ -65,7 +65,7 @@ def _c_floats(M, R, J) -> np.ndarray | None:
     B = submatrix(M, rows, J).transpose()
     C = np.zeros((n, r))
     C[R, range(r)] = 1.0
-    old, prec = flint.ctx.prec, _PREC
+    old, prec = flint.ctx.prec, prec or _PREC
     try:
         while prec <= _MAXPREC:
             flint.ctx.prec = prec
@@ -111,7 +111,9 @@ def reduced_basis(M, Mz, g, sweeps=6):
     J = sorted(_piv(A[R], r))
     if submatrix(M, R, J).rank() != r:
         R, J = linalg.pivot_basis(M, g)
-    C = _c_floats(M, R, J)
+    # a block whose floats look singular needed 192 bits on every near-degenerate system tried
+    first = 192 if np.linalg.cond(A[R][:, J]) > 1e13 else _PREC
+    C = _c_floats(M, R, J, first)
     if C is None:  # pragma: no cover - M_RJ is nonsingular (proved above)
         R, J = linalg.pivot_basis(M, g)
         C = _c_floats(M, R, J)
