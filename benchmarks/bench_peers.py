@@ -127,10 +127,21 @@ def cases(sizes, rng):
 def run(sizes, seed: int, limit: float) -> None:
     rng = random.Random(seed)
     wrong = {"symclosure": 0, "cdd.gmp": 0, "ppl": 0, "float": 0}
-    timeouts = fallbacks = ppl_timeouts = 0
+    timeouts = {"cdd.gmp": 0, "ppl": 0}
+    fallbacks = 0
     print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'how':>8s} {'cdd.gmp s':>10s} {'ppl s':>8s}"
           f" {'float s':>8s} {'cdd/sym':>8s} {'ppl/sym':>8s} {'sym/float':>9s}")
     for name, M, kind in cases(sizes, rng):
+
+        def peer(tool, solver):
+            """An exact peer's time as text and seconds; its wrong verdicts and timeouts counted."""
+            verdict, seconds = timed_cdd(M, limit, solver)
+            if verdict is None:
+                timeouts[tool] += 1
+                return f">{limit:.0f}", seconds
+            wrong[tool] += verdict != kind.value
+            return f"{seconds:.3f}", seconds
+
         t = time.perf_counter()
         r = certify(M)
         ts = time.perf_counter() - t
@@ -141,28 +152,14 @@ def run(sizes, seed: int, limit: float) -> None:
         fc = float_test(M)
         tf = time.perf_counter() - t
         wrong["float"] += fc != (kind is Verdict.FORM_CLOSED)
-        vc, tc = timed_cdd(M, limit)
-        if vc is None:
-            timeouts += 1
-            cdd_s = f">{limit:.0f}"
-        else:
-            wrong["cdd.gmp"] += vc != kind.value
-            cdd_s = f"{tc:.3f}"
-        ppl_s, tp = "-", None
-        if HAVE_PPL:
-            vp, tp = timed_cdd(M, limit, ppl_verdict)
-            if vp is None:
-                ppl_timeouts += 1
-                ppl_s = f">{limit:.0f}"
-            else:
-                wrong["ppl"] += vp != kind.value
-                ppl_s = f"{tp:.3f}"
+        cdd_s, tc = peer("cdd.gmp", cdd_verdict)
+        ppl_s, tp = peer("ppl", ppl_verdict) if HAVE_PPL else ("-", None)
         how = HOW.get(r.method, r.method)
         fallbacks += how == "exactLP"
         ppl_ratio = f"{tp / ts:8.1f}" if tp is not None else f"{'-':>8s}"
         print(f"{name:34s} {r.verdict.value:16s} {ts:12.3f} {how:>8s} {cdd_s:>10s} {ppl_s:>8s} {tf:8.3f}"
               f" {tc / ts:8.1f} {ppl_ratio} {ts / tf:9.1f}", flush=True)
-    print(f"wrong verdicts: {wrong}; timeouts (> {limit:.0f} s): cdd.gmp {timeouts}, ppl {ppl_timeouts}; "
+    print(f"wrong verdicts: {wrong}; timeouts (> {limit:.0f} s): {timeouts}; "
           f"symclosure needed cdd.gmp's exact LP (how = exactLP) {fallbacks} times")
 
 

@@ -266,14 +266,8 @@ def basis_rows_of(M, g: int) -> tuple[int, ...]:
     if len(M) >= g:
         T = flint.nmod_mat(integer_matrix(M, g).transpose(), _PRIME)
         R, r = T.rref()
-        if r == g:
-            pivots = []
-            for i in range(g):
-                j = pivots[-1] + 1 if pivots else 0
-                while R[i, j] == 0:
-                    j += 1
-                pivots.append(j)
-            return tuple(pivots)
+        if r == g:  # the pivot of each row of the echelon form: its first nonzero entry
+            return tuple(next(j for j in range(len(M)) if R[i, j] != 0) for i in range(g))
     return tuple(linalg.independent_rows(M, g))
 
 

@@ -90,26 +90,15 @@ def _times(A, rows, W, v, transpose: bool = False) -> list:
     return [out[k, 0] for k in range(out.nrows())]
 
 
-def _solve(A, L, W, rhs: list) -> list | None:
-    """x with ``A_LW x = rhs`` exactly (None if singular)."""
+def _solve(A, L, W, rhs: list, transpose: bool = False) -> list | None:
+    """x with ``A_LW x = rhs`` (or ``A_LW^T x = rhs``) exactly; None if singular."""
     if not W:
         return []
     try:
-        X = solve_columns(_block(A, L, W, False), flint.fmpq_mat(len(L), 1, [fmpq(v) for v in rhs]))
+        X = solve_columns(_block(A, L, W, transpose), flint.fmpq_mat(len(rhs), 1, [fmpq(v) for v in rhs]))
     except ZeroDivisionError:
         return None
-    return [X[k, 0] for k in range(len(W))]
-
-
-def _solve_t(A, L, W, rhs: list) -> list | None:
-    """y with ``A_LW^T y = rhs`` exactly (None if singular)."""
-    if not W:
-        return []
-    try:
-        X = solve_columns(_block(A, L, W, True), flint.fmpq_mat(len(W), 1, [fmpq(v) for v in rhs]))
-    except ZeroDivisionError:
-        return None
-    return [X[k, 0] for k in range(len(L))]
+    return [X[k, 0] for k in range(X.nrows())]
 
 
 def _column(A, n: int, r: int, j: int, i: int):
@@ -141,7 +130,7 @@ def _duals(A, n, r, blocks) -> list | None:
         y[i] = flint.fmpq(-1 if j < r + n else 0)
     Ur = list(U)
     rhs = [-v for v in _times(A, Ur, W, [y[i] for i in Ur], True)]
-    yL = _solve_t(A, L, W, rhs)
+    yL = _solve(A, L, W, rhs, True)
     if yL is None:
         return None
     for i, v in zip(L, yL):
@@ -158,7 +147,7 @@ def _row_of_inverse(A, n, r, blocks, p) -> list | None:
             rho[i] = flint.fmpq(-1)
     Ur = list(U)
     rhs = [(1 if w == p else 0) - v for w, v in zip(W, _times(A, Ur, W, [rho[i] for i in Ur], True))]
-    rL = _solve_t(A, L, W, rhs)
+    rL = _solve(A, L, W, rhs, True)
     if rL is None:
         return None
     for i, v in zip(L, rL):
