@@ -102,5 +102,40 @@ def main() -> None:
           f"in {total:.2f} s (target < 10 s); verdicts {verdicts}")
 
 
+    geometry()
+
+
+def geometry() -> None:
+    from symclosure.model.modelfile import parse_assignments
+    from symclosure.order2.from_model import system_from_model
+    from symclosure.order2.second_order import certify_second_order
+
+    t = time.perf_counter()
+    model = load(ROOT / "derivations" / "sarah_like.toml")
+    gm = model.matrix
+    first = time.perf_counter() - t
+    times = []
+    for turn in ("1", "3/4", "4/3"):  # tan(theta_1 / 2) on every finger: the cranks are solved from it
+        conf = model.configuration_with(parse_assignments([f"theta_1_{k}=tan_half:{turn}" for k in (1, 2, 3)]))
+        t = time.perf_counter()
+        M = gm.at(conf)  # loops solved, M evaluated (exact)
+        result = certify(M, columns=list(gm.columns), rows=list(gm.rows))
+        times.append(time.perf_counter() - t)
+    print(f"SARAH-like 3x3 spatial hand with its loops: load + derivation {first:.2f} s; then solve the loops, "
+          f"M ({M.rows}x{M.cols}) and certify: {', '.join(f'{x:.3f}' for x in times)} s (target < 1 s) -> "
+          f"{result.verdict}")
+    for name in ("fig3d.toml", "fig2b_geometry.toml", "fig2c_geometry.toml", "fig4_disc.toml"):
+        model = load(ROOT / "derivations" / name)
+        model.matrix  # noqa: B018 - the first derivation, not timed below
+        t = time.perf_counter()
+        system = system_from_model(model)
+        built = time.perf_counter() - t
+        second = certify_second_order(system)
+        total = time.perf_counter() - t
+        g = len(system.columns)
+        print(f"order 2 from the model {name} (g = {g}): functions {built:.2f} s, total {total:.2f} s "
+              f"(target < 2 s for g <= 15) -> {getattr(second, 'verdict', 'undecided')}")
+
+
 if __name__ == "__main__":
     main()
