@@ -122,37 +122,34 @@ def _primal(A, n, r, blocks, at_upper) -> dict | None:
     return x
 
 
-def _duals(A, n, r, blocks) -> list | None:
-    """y with B^T y = c_B (c = 1 on t): y_i = -c_j on rows with a basic unit column j."""
+def _left_solve(A, n, blocks, cost) -> list | None:
+    """v with ``B^T v = c_B``, ``cost(j)`` giving c_j for each basic column j.
+
+    A basic unit column j of row i gives ``v_i = -c_j``; the basic w's then give
+    ``A_LW^T v_L = c_W - A_UW^T v_U``.
+    """
     W, U, L = blocks
-    y = [flint.fmpq(0)] * n
+    v = [flint.fmpq(0)] * n
     for i, j in U.items():
-        y[i] = flint.fmpq(-1 if j < r + n else 0)
+        v[i] = flint.fmpq(-cost(j))
     Ur = list(U)
-    rhs = [-v for v in _times(A, Ur, W, [y[i] for i in Ur], True)]
-    yL = _solve(A, L, W, rhs, True)
-    if yL is None:
+    rhs = [cost(w) - x for w, x in zip(W, _times(A, Ur, W, [v[i] for i in Ur], True))]
+    vL = _solve(A, L, W, rhs, True)
+    if vL is None:
         return None
-    for i, v in zip(L, yL):
-        y[i] = v
-    return y
+    for i, x in zip(L, vL):
+        v[i] = x
+    return v
+
+
+def _duals(A, n, r, blocks) -> list | None:
+    """y with B^T y = c_B (c = 1 on the t's)."""
+    return _left_solve(A, n, blocks, lambda j: 1 if r <= j < r + n else 0)
 
 
 def _row_of_inverse(A, n, r, blocks, p) -> list | None:
     """rho with B^T rho = e_p for the basic column p: row p of B^{-1}, by rows."""
-    W, U, L = blocks
-    rho = [flint.fmpq(0)] * n
-    for i, j in U.items():
-        if j == p:
-            rho[i] = flint.fmpq(-1)
-    Ur = list(U)
-    rhs = [(1 if w == p else 0) - v for w, v in zip(W, _times(A, Ur, W, [rho[i] for i in Ur], True))]
-    rL = _solve(A, L, W, rhs, True)
-    if rL is None:
-        return None
-    for i, v in zip(L, rL):
-        rho[i] = v
-    return rho
+    return _left_solve(A, n, blocks, lambda j: 1 if j == p else 0)
 
 
 def _dot_column(A, n, r, j, v) -> flint.fmpq:
