@@ -123,7 +123,7 @@ def connect_dask(address: str):
         n = int(m.group(1))
         if not 1 <= n <= (os.cpu_count() or 1) * 8:
             raise InputError(f"--dask {address}: expected local:N with 1 <= N <= {(os.cpu_count() or 1) * 8}")
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                                silence_logs=50)
         return Client(cluster), cluster
     if address.startswith("local"):

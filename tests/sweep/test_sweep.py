@@ -171,7 +171,7 @@ def test_dask_reruns_the_chunks_of_a_worker_that_dies(reference, tmp_path):
     distributed = pytest.importorskip("distributed")
     import threading
 
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
     client = distributed.Client(cluster)
     killed = []
 
