@@ -8,20 +8,25 @@ limits (:mod:`symclosure.verify`), by design.
 from fractions import Fraction
 
 __all__ = [
+    "DASK_CONNECT_TIMEOUT",
     "MAX_ALGEBRAIC_DEGREE",
+    "MAX_BOUNDARY_DEGREE",
     "MAX_COLUMNS",
     "MAX_DIGITS",
     "MAX_ENTRY_CHARS",
     "MAX_EXPONENT",
     "MAX_INPUT_BYTES",
+    "MAX_MINORS",
     "MAX_NESTING",
     "MAX_OPERATORS",
     "MAX_PI_DENOMINATOR",
     "MAX_ROWS",
     "MAX_SERIES_ORDER",
     "MAX_STEP_DIGITS",
+    "MAX_SWEEP_POINTS",
     "PLOT_STEP",
     "SERIES_ORDER",
+    "SWEEP_RETRIES",
 ]
 
 #: Default Taylor order of the escape paths tried at order 2 (``--series-order``).
@@ -76,3 +81,19 @@ MAX_STEP_DIGITS = 30
 #: Largest denominator q of an angle p*pi/q in a matrix entry (``cos(2*pi/7)``). The independent
 #: verifier refuses larger ones (its own MAX_PI_DENOMINATOR), so certify refuses them first.
 MAX_PI_DENOMINATOR = 10**7
+
+#: Most points in one sweep (the product of the axes' N); a sweep is also refused when its
+#: table would not fit in half the free memory.
+MAX_SWEEP_POINTS = 100_000_000
+
+#: Seconds to reach a Dask scheduler before ``sweep --dask ADDRESS`` is refused.
+DASK_CONNECT_TIMEOUT = 5
+
+#: Times a sweep chunk is re-run after its worker died.
+SWEEP_RETRIES = 3
+
+#: Most r x r minors of M(x) computed for one boundary study (r the generic rank of M).
+MAX_MINORS = 5_000
+
+#: Highest degree of a minor (or denominator) whose real roots a boundary study isolates.
+MAX_BOUNDARY_DEGREE = 400

@@ -47,10 +47,9 @@ import sympy
 from sympy.polys.matrices import DomainMatrix
 
 from symclosure.errors import InputError, LimitError, SymclosureError, UnsupportedEntryError
+from symclosure.limits import MAX_BOUNDARY_DEGREE, MAX_MINORS
 
 __all__ = [
-    "MAX_BOUNDARY_DEGREE",
-    "MAX_MINORS",
     "Boundaries",
     "Piece",
     "boundary_curves",
@@ -61,10 +60,6 @@ __all__ = [
     "parse_range",
 ]
 
-#: Most r x r minors computed for one boundary study (r the generic rank of M).
-MAX_MINORS = 5_000
-#: Highest degree of a minor (or denominator) whose real roots are isolated.
-MAX_BOUNDARY_DEGREE = 400
 
 #: Labels of pieces that are not verdicts.
 CANNOT_DECIDE = "cannot decide"
@@ -338,7 +333,8 @@ def _minors(rows, g: int):
         return 0, (), []
     count = comb(n, r)
     if count > MAX_MINORS:
-        raise LimitError(f"{count:,} minors of size {r} would be needed, beyond the limit MAX_MINORS = {MAX_MINORS:,}")
+        raise LimitError(f"{count:,} minors of size {r} would be needed, beyond the limit "
+                         f"symclosure.limits.MAX_MINORS = {MAX_MINORS:,}")
     frac = [[Fraction(int(v.p), int(v.q)) for v in row] for row in at(best)]
     _B, J = linalg.pivot_basis(frac, g)
     out = []
@@ -361,7 +357,7 @@ def _factors(polys, x) -> list[sympy.Poly]:
     for f in polys:
         if f.degree() > MAX_BOUNDARY_DEGREE:
             raise LimitError(f"a minor of degree {f.degree()} in the varied coordinate, beyond the limit "
-                             f"MAX_BOUNDARY_DEGREE = {MAX_BOUNDARY_DEGREE}")
+                             f"symclosure.limits.MAX_BOUNDARY_DEGREE = {MAX_BOUNDARY_DEGREE}")
         if f.degree() <= 0:
             continue
         monic = f / f.leading_coefficient()
@@ -766,7 +762,8 @@ def boundary_curves(M, x, y, conditions=()) -> tuple[sympy.Poly, ...]:
     _rref, pivots = dM.to_field().rref()
     r = len(pivots)
     if comb(n, r) > MAX_MINORS:
-        raise LimitError(f"{comb(n, r):,} minors of size {r} would be needed, beyond the limit MAX_MINORS = {MAX_MINORS:,}")
+        raise LimitError(f"{comb(n, r):,} minors of size {r} would be needed, beyond the limit "
+                         f"symclosure.limits.MAX_MINORS = {MAX_MINORS:,}")
     polys = list(dens)
     for B in itertools.combinations(range(n), r) if r else ():
         f = sympy.Poly(ring.to_sympy(dM.extract(list(B), list(pivots)).det()), x, y, domain="QQ")

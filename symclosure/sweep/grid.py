@@ -26,18 +26,15 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from symclosure.errors import InputError, LimitError
+from symclosure.limits import MAX_SWEEP_POINTS
 
 __all__ = [
-    "MAX_POINTS",
     "ROW_BYTES",
     "Axis",
     "Grid",
     "check_memory",
     "parse_vary",
 ]
-
-#: Most points in one sweep (the product of the axes' N).
-MAX_POINTS = 100_000_000
 
 #: Memory a sweep holds per point for its table (exact texts, floats, digest, reason), in bytes;
 #: measured on the Fig. 3d sweep (benchmarks/bench_sweep.py), rounded up.
@@ -114,7 +111,8 @@ def parse_vary(item: str) -> Axis:
     if not re.fullmatch(r"\d+", n):
         raise InputError(f"{where}: N = {n!r}; expected a whole number of points such as 11")
     if len(n) > 12:
-        raise LimitError(f"{where}: N = {n} points on one axis; the limit is {MAX_POINTS:,} points in a sweep")
+        raise LimitError(f"{where}: N = {n} points on one axis; the limit is "
+                         f"symclosure.limits.MAX_SWEEP_POINTS = {MAX_SWEEP_POINTS:,} points in a sweep")
     count = int(n)
     lo, hi = _bound(a, where), _bound(b, where)
     if count == 0:
@@ -183,8 +181,9 @@ class Grid:
 
 def check_memory(points: int, where: str = "sweep") -> None:
     """Refuse, before any work, a sweep whose table would not fit in memory (saying what it would need)."""
-    if points > MAX_POINTS:
-        raise LimitError(f"{where}: {points:,} points; the limit is {MAX_POINTS:,} (the table alone would need "
+    if points > MAX_SWEEP_POINTS:
+        raise LimitError(f"{where}: {points:,} points; the limit is symclosure.limits.MAX_SWEEP_POINTS = "
+                         f"{MAX_SWEEP_POINTS:,} (the table alone would need "
                          f"about {_size(points * ROW_BYTES)})")
     need = points * ROW_BYTES
     try:

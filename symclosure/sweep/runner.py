@@ -8,7 +8,7 @@ are functions of the point alone, and the table is sorted by grid index.
 
 * local (default): :class:`concurrent.futures.ProcessPoolExecutor`; a worker
   that dies breaks the pool, which is started again and the unfinished chunks
-  re-run (each at most :data:`RETRIES` times);
+  re-run (each at most :data:`~symclosure.limits.SWEEP_RETRIES` times);
 * ``dask="tcp://host:8786"``: a :class:`distributed.Client` on that scheduler;
   Dask re-runs the tasks of a worker that dies (``retries``);
 * ``dask="local:N"``: a :class:`distributed.LocalCluster` of N one-thread workers.
@@ -25,14 +25,11 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
 from symclosure.errors import InputError, SymclosureError
+from symclosure.limits import DASK_CONNECT_TIMEOUT as CONNECT_TIMEOUT
+from symclosure.limits import SWEEP_RETRIES as RETRIES
 
-__all__ = ["CONNECT_TIMEOUT", "RETRIES", "connect_dask", "run_chunk", "run_chunks"]
+__all__ = ["connect_dask", "run_chunk", "run_chunks"]
 
-#: seconds to reach a Dask scheduler before ``--dask ADDRESS`` is refused
-CONNECT_TIMEOUT = 5
-
-#: times a chunk is re-run after its worker died
-RETRIES = 3
 
 
 def run_chunk(spec, k: int, points: range) -> tuple[int, list, str]:

@@ -5,7 +5,8 @@ from fractions import Fraction
 import pytest
 
 from symclosure.errors import InputError, LimitError
-from symclosure.sweep.grid import MAX_POINTS, Axis, Grid, check_memory, parse_vary
+from symclosure.limits import MAX_SWEEP_POINTS as MAX_POINTS
+from symclosure.sweep.grid import Axis, Grid, check_memory, parse_vary
 
 
 def test_points_are_exact_rationals_with_both_ends():
@@ -49,7 +50,7 @@ def test_too_many_points_say_what_would_be_needed():
     with pytest.raises(LimitError, match=r"--vary x=0..1:9999999999999: N = 9999999999999 points"):
         parse_vary("x=0..1:9999999999999")
     g = Grid(tuple(Axis(n, Fraction(0), Fraction(1), 100_000) for n in "ab"))
-    with pytest.raises(LimitError, match=r"10,000,000,000 points; the limit is 100,000,000 \(the table alone would "
+    with pytest.raises(LimitError, match=r"10,000,000,000 points; the limit is symclosure.limits.MAX_SWEEP_POINTS = 100,000,000 \(the table alone would "
                                          r"need about 10.0 TB\)"):
         check_memory(len(g))
     with pytest.raises(LimitError, match=r"would need about .* of memory for the table .* is free"):
