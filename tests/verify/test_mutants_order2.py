@@ -198,3 +198,44 @@ def test_equal_proves_equality_exactly_or_says_no():
 ])
 def test_cancels(e, zero):
     assert _cancels(e) is zero
+
+
+# -- survivors of the mutation run of the exact core ------------------------------------------------------
+u = sympy.Symbol("u", real=True)
+
+
+def _pow(b, e):
+    return sympy.Pow(b, e, evaluate=False)
+
+
+@pytest.mark.parametrize("e, zero", [
+    (S(1), False), (S(-3), False),  # x__cancels__mutmut_4 (a nonzero number taken for 0)
+    # x__cancels__mutmut_25 .. 32: a negative rational power is 1 over the positive one
+    (sympy.Mul(_pow(t + 1, sympy.Rational(-1, 2)), _pow(t + 1, sympy.Rational(1, 2)), evaluate=False) - 1, True),
+    (sympy.Mul(_pow(t + 1, sympy.Rational(-3, 2)), _pow(t + 1, sympy.Rational(3, 2)), evaluate=False) - 1, True),
+    (sympy.Mul(_pow(t + 1, sympy.Rational(-1, 2)), _pow(t + 1, sympy.Rational(-1, 2)), evaluate=False) - 1, False),
+    # x__cancels__mutmut_46: the relation of r = A**(p/q) is r**q = A**p, not r**q = p*A
+    (_pow(_pow(t + 1, sympy.Rational(2, 3)), 3) - (t + 1) ** 2, True),
+    (_pow(_pow(t + 1, sympy.Rational(3, 2)), 2) - (t + 1) ** 3, True),
+    (_pow(_pow(t + 1, sympy.Rational(2, 3)), 3) - 2 * (t + 1), False),
+    # x__cancels__mutmut_51: a cosine alone has no relation (2 cos(t)**2 - 1 = cos(2t) is not 0)
+    (2 * sympy.cos(t) ** 2 - 1, False), (2 * sympy.sin(t) ** 2 - 1, False),
+    (sympy.cos(t) ** 2 + sympy.sin(t) ** 2 - 1 + 0 * t, True),
+    # x__cancels__mutmut_74, 75, 86: the generators outer first, every one of them
+    (_pow(_pow(_pow(t + 1, sympy.Rational(1, 2)) + 1, sympy.Rational(1, 2)), 2) - sympy.sqrt(t + 1) - 1, True),
+    (_pow(_pow(sympy.sin(t) + 2, sympy.Rational(1, 2)), 2) - sympy.sin(t) - 2 + sympy.sin(t) ** 2
+     + sympy.cos(t) ** 2 - 1, True),
+    (_pow(_pow(sympy.sin(t) + 2, sympy.Rational(1, 2)), 2) - sympy.cos(t) - 2, False),
+    # x__cancels__mutmut_77, 79: two free symbols are sorted by name
+    (sympy.sin(t * u) ** 2 + sympy.cos(t * u) ** 2 - 1, True),
+    (sympy.sin(t + u) ** 2 + sympy.cos(t + u) ** 2 - u, False),
+])
+def test_cancels_relations(e, zero):
+    assert _cancels(e) is zero
+
+
+def test_rank_names_the_matrix_when_a_sign_cannot_be_proved():
+    # x__rank__mutmut_18 (the place of the failure lost)
+    c = sympy.cos(sympy.pi / 1009)
+    with pytest.raises(_Fail, match=r"^M: the sign of .* could not be proved"):
+        _rank([[c ** 2 - (1 + sympy.cos(2 * sympy.pi / 1009)) / 2, S(1)]], "M")
