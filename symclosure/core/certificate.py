@@ -231,8 +231,9 @@ class Certification:
     columns, rows : tuple of str
         Names of the motion components (columns) and of the constraints (rows).
     method : str
-        How the certificate was found: ``"float proposal, exact check"`` or
-        ``"exact LP (cdd.gmp)"``. It never changes the verdict.
+        How the certificate was found: ``"float proposal (HiGHS), exact check"``,
+        ``"float proposal on a reduced basis (HiGHS), exact check"``, ``"exact simplex
+        from a float basis"`` or ``"exact LP (cdd.gmp)"``. It never changes the verdict.
     order : int
         The order of the analysis; 1 here.
     path : str
