@@ -250,6 +250,32 @@ def _polynomial_rows(M: sympy.Matrix, x: sympy.Symbol):
     return rows, dens
 
 
+def _written_denominators(M: sympy.Matrix, gens) -> list[sympy.Poly]:
+    """The denominators of M's entries as written, before any cancellation, as Polys in ``gens``.
+
+    An entry such as (x**2 - x)/x cancels to x - 1, yet M with x = 0 substituted divides by
+    zero: every base b of a negative power in an entry joins the candidates (the numerator
+    of b over a common denominator; b's own denominators are negative powers themselves).
+    """
+    out = []
+    for k, e in enumerate(M):
+        for node in sympy.preorder_traversal(e):
+            if not (node.is_Pow and node.exp.is_number and node.exp.is_negative):
+                continue
+            num = sympy.fraction(sympy.together(node.base))[0]
+            if not num.free_symbols & set(gens):
+                continue
+            try:
+                out.append(sympy.Poly(num, *gens, domain="QQ"))
+            except (sympy.PolynomialError, sympy.CoercionFailed, sympy.GeneratorsNeeded) as exc:
+                i, j = divmod(k, M.shape[1])
+                raise UnsupportedEntryError(
+                    f"M[{i}, {j}] = {_clip(e)} divides by {_clip(node.base)}, not a polynomial in "
+                    f"{', '.join(map(str, gens))} with rational coefficients ({type(exc).__name__}); exact boundaries "
+                    "need M rational (docs/margins.rst)") from None
+    return out
+
+
 def _clip(e, width: int = 60) -> str:
     text = sympy.sstr(e)
     return text if len(text) <= width else text[: width - 3] + "..."
@@ -493,6 +519,7 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
     name = name or str(x)
     evaluate = evaluate or _default_evaluate(M, x)
     rows, dens = _polynomial_rows(M, x)
+    dens = dens + _written_denominators(M, (x,))  # (x**2 - x)/x: x = 0 is undefined, though x - 1 is not
     _r, _J, minors = _minors(rows, M.shape[1])
     checks = [c if isinstance(c, tuple) else (c, "eq", sympy.sstr(c)) for c in conditions]
     feasibility = _condition_polys([c[0] for c in checks], x)
@@ -515,12 +542,21 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
             full.append([expr, expr, True, True, v, (expr,), why])
         if k + 1 < len(points):
             q = _between(pt, points[k + 1])
+            _not_a_candidate(q, factors, x)
             v, why = _decide(evaluate, q, M, x)
             if v in (INFEASIBLE, UNDEFINED, CANNOT_DECIDE):
                 why = f"at its interior point {name} = {_show(q)}: {why}"
             nxt = points[k + 1].expr if isinstance(points[k + 1], _Root) else points[k + 1]
             full.append([expr, nxt, False, False, v, (q,), why])
     return Boundaries(name, low, high, tuple(_merge(full)), tuple(factors))
+
+
+def _not_a_candidate(q, factors, x) -> None:
+    """Guard: an interior point q, certified for its whole open interval, is a root of no candidate."""
+    for p in factors:
+        if p.eval(q) == 0:
+            raise ArithmeticError(f"the interior point {x} = {q} is a root of the candidate {p.as_expr()}: "
+                                  "a bug, please report it")
 
 
 def _radical(r: _Root):
@@ -764,7 +800,7 @@ def boundary_curves(M, x, y, conditions=()) -> tuple[sympy.Poly, ...]:
     if comb(n, r) > MAX_MINORS:
         raise LimitError(f"{comb(n, r):,} minors of size {r} would be needed, beyond the limit "
                          f"symclosure.limits.MAX_MINORS = {MAX_MINORS:,}")
-    polys = list(dens)
+    polys = list(dens) + _written_denominators(M, (x, y))
     for B in itertools.combinations(range(n), r) if r else ():
         f = sympy.Poly(ring.to_sympy(dM.extract(list(B), list(pivots)).det()), x, y, domain="QQ")
         if not f.is_zero:

@@ -361,3 +361,19 @@ def test_conditions_are_decided_exactly_at_irrational_roots():
         return _four_contacts(s).xreplace({s: v})
     b = matrix_boundaries(_four_contacts(s), s, 0, 2, evaluate=evaluate, conditions=[(s**2 - 2, "ge", "side")])
     assert b.lines()[0].startswith("infeasible for s in [0, sqrt(2))") and b.lines()[1] == "form-closed for s in [sqrt(2), 2]"
+
+
+def test_a_removable_singularity_is_a_boundary_not_a_whole_interval():
+    # (s^2 - s)/s cancels to s - 1, but M as written divides by zero at s = 0: s = 0 alone is undefined.
+    # By hand (torque s - 1 off s = 0): negative on [-1, 1) except 0, not form-closed; 0 at s = 1, undetermined.
+    M = _four_contacts((s**2 - s) / s)
+    b = matrix_boundaries(M, s, -1, 1)
+    assert b.lines() == ["not-form-closed for s in [-1, 0)", "undefined for s = 0: a denominator of M vanishes",
+                         "not-form-closed for s in (0, 1)", "undetermined for s = 1"]
+    for q in (F(-1, 2), F(1, 2)):  # independent check at points the study did not use
+        assert certify(M.xreplace({s: sympy.Rational(q.numerator, q.denominator)})).verdict.value == "not-form-closed"
+    # A nested written denominator, 1/(1 + 1/s): undefined at s = 0 and s = -1 although it cancels to s/(s + 1).
+    b = matrix_boundaries(_four_contacts(1 / (1 + 1 / s)), s, -2, 1)
+    assert [(p.verdict, p.low) for p in b.pieces if p.is_point] == [("undefined", -1), ("undefined", 0)]
+    x2 = sympy.Symbol("y", real=True)
+    assert [str(p.as_expr()) for p in boundary_curves(_four_contacts((s**2 - s * x2) / s), s, x2)] == ["s", "s - y"]
