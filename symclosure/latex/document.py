@@ -401,7 +401,8 @@ def _shape_latex(shape) -> str:
         else:
             continue
         parts.append(f"{_text(f.name.replace('_', ' '))} {text}")
-    return f"{_text(type(shape).__name__.lower())}: " + "; ".join(parts)
+    kind = re.sub(r"(?<=[a-z])(?=[A-Z])", " ", type(shape).__name__).lower()  # ArcPolygon: "arc polygon"
+    return f"{_text(kind)}: " + "; ".join(parts)
 
 
 def _pad_latex(pad) -> str:
