@@ -31,7 +31,7 @@ import numpy as np
 from scipy.optimize import linprog
 
 from symclosure import Verdict, certify
-from symclosure.exact.linalg import rank
+from systems import dense_disguise as _disguise, random_system  # the one generator (benchmarks/systems.py)
 
 SIZES = [(6, 8), (15, 20), (30, 40), (60, 100)]
 
@@ -44,47 +44,6 @@ def float_test(M) -> bool:
         return False
     res = linprog(np.ones(n), A_eq=A.T, b_eq=np.zeros(g), bounds=[(1, None)] * n, method="highs")
     return res.status == 0
-
-
-def _entry(rng: random.Random, big: bool) -> F:
-    """Small: p/q with q < 10. Large: a 12-digit decimal such as 3.141592653589 (denominator 1e12)."""
-    q = 10**12 if big else rng.randint(1, 9)
-    return F(rng.randint(-9 * q, 9 * q), q)
-
-
-def _disguise(M, rng: random.Random, big: bool):
-    """Positive row scaling, row permutation, and an invertible change of coordinates."""
-    g = len(M[0])
-    # A random dense integer T is invertible (checked exactly) and well conditioned.
-    while True:
-        T = [[F(rng.randint(-3, 3)) for _ in range(g)] for _ in range(g)]
-        if rank(T, g) == g:
-            break
-    out = []
-    for row in M:
-        s = F(rng.randint(1, 10**6), rng.randint(1, 10**6)) if big else F(rng.randint(1, 5))
-        out.append([s * sum((row[k] * T[k][j] for k in range(g)), F(0)) for j in range(g)])
-    rng.shuffle(out)
-    return out
-
-
-def random_system(g: int, n: int, kind: Verdict, rng: random.Random, big: bool):
-    if kind is Verdict.NOT_FORM_CLOSED:  # every row positive on a hidden motion w0
-        w0 = [_entry(rng, big) for _ in range(g)]
-        rows = []
-        while len(rows) < n:
-            r = [_entry(rng, big) for _ in range(g)]
-            s = sum((a * b for a, b in zip(r, w0)), F(0))
-            if s != 0:
-                rows.append(r if s > 0 else [-x for x in r])
-    elif kind is Verdict.FORM_CLOSED:  # the last row is minus a positive combination of the others
-        rows = [[_entry(rng, big) for _ in range(g)] for _ in range(n - 1)]
-        lam = [F(rng.randint(1, 9)) for _ in rows]
-        rows.append([-sum((l * r[j] for l, r in zip(lam, rows)), F(0)) for j in range(g)])
-    else:  # form-closed in g-1 coordinates, and one more row free in the last: a free ray
-        rows = [r + [F(0)] for r in random_system(g - 1, n - 1, Verdict.FORM_CLOSED, rng, big)]
-        rows.append([F(0)] * (g - 1) + [F(1)])
-    return _disguise(rows, rng, big)
 
 
 def near_degenerate(eps: F, rng: random.Random):

@@ -20,7 +20,7 @@ for f in irrational_eq55 irrational_eq55_rotated17; do
 done
 
 echo
-echo "== The example hand models: M derived by sympy from each model, then certified (Table II, first order)"
+echo "== The example hand models: M derived by sympy from each model, then certified (Table II: first order, and order 2 from the shapes where first order cannot decide)"
 for f in fig3a fig3b fig3c fig3d fig4 sarah_like barrett_like; do
     echo
     "$sc" certify "derivations/$f.toml"

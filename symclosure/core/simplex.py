@@ -14,7 +14,7 @@ a row proves it zero on C), and ``w`` is the strict motion: the split of
 A basis is the set of basic columns; every row has at most one of ``t_i``,
 ``s_i`` basic, so with W the basic w's and L the rows covered by neither, the
 basis matrix reduces to the square block ``A_LW`` (a Schur complement of the
-unit columns): each solve is one FLINT integer solve of size |W| <= rank M,
+unit columns): each solve is one FLINT integer solve of size ``|W| <= rank M``,
 not of size n. HiGHS's optimal basis is the warm start; if it is not primal
 feasible in exact arithmetic but dual feasible, dual simplex pivots repair
 it, and otherwise the simplex starts from ``w = t = s = 0``.
