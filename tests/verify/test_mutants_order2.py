@@ -239,3 +239,17 @@ def test_rank_names_the_matrix_when_a_sign_cannot_be_proved():
     c = sympy.cos(sympy.pi / 1009)
     with pytest.raises(_Fail, match=r"^M: the sign of .* could not be proved"):
         _rank([[c ** 2 - (1 + sympy.cos(2 * sympy.pi / 1009)) / 2, S(1)]], "M")
+
+
+def test_intervals_of_powers_at_the_edges():
+    # x__iv__mutmut_52 (b**(-1/3) taken as 1/sqrt(b)); x__iv__mutmut_28 (a square of an interval around 0
+    # computed as 1 over its inverse square: no longer narrow)
+    _contains(sympy.pi ** sympy.Rational(-1, 3))
+    _contains(sympy.pi ** sympy.Rational(-1, 2))
+    _contains(_pow(sympy.sin(1) ** 2 + sympy.cos(1) ** 2 - 1 + sympy.Rational(1, 10**40), 2))
+
+
+def test_equal_of_two_different_numbers_is_false():
+    # x__equal__mutmut_5 (a difference of 1 taken for 0)
+    assert not _equal(S(2), S(1), "w") and not _equal(S(1), S(0), "w")
+    assert _equal(S(1), S(1), "w")
