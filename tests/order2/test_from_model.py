@@ -65,4 +65,4 @@ def test_certify_model_goes_on_to_order_2_by_itself():
 
 def test_hand_placed_contacts_are_refused_for_order_2():
     with pytest.raises(InputError, match="placed by hand"):
-        system_from_model(load(DER / "fig3b.toml"))
+        system_from_model(load(DER / "fig3c.toml"))  # contacts placed by hand (fig3b now has shapes)
