@@ -38,11 +38,29 @@ __all__ = [
     "Finger",
     "Joint",
     "closed_form_jacobian",
+    "distinct_items",
     "finger_jacobian",
     "phalanx_frames",
     "phalanx_point",
     "rotation",
 ]
+
+def distinct_items(items: tuple, kind: type, where: str, what: str) -> None:
+    """Refuse items that are not of ``kind`` or whose names repeat (a finger's joints, a hand's fingers).
+
+    >>> distinct_items((Joint("a"), Joint("b"), Joint("a")), Joint, "finger f1", "joints")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: finger f1: joints named a appear more than once; expected distinct names
+    """
+    for i, item in enumerate(items):
+        if not isinstance(item, kind):
+            raise InputError(f"{where}: {what}[{i}] is {type(item).__name__}; expected a {kind.__name__}")
+    names = [item.name for item in items]
+    repeated = sorted({n for n in names if names.count(n) > 1})
+    if repeated:
+        raise InputError(f"{where}: {what} named {', '.join(repeated)} appear more than once; expected distinct names")
+
 
 _X = sympy.Matrix([1, 0, 0])
 _Y = sympy.Matrix([0, 1, 0])
@@ -146,12 +164,7 @@ class Finger:
         joints = tuple(self.joints)
         if not joints:
             raise ShapeError(f"{where}: no joints; expected at least one")
-        for i, j in enumerate(joints):
-            if not isinstance(j, Joint):
-                raise InputError(f"{where}: joints[{i}] is {type(j).__name__}; expected a Joint")
-        names = [j.name for j in joints]
-        if len(set(names)) != len(names):
-            raise InputError(f"{where}: joint names {names} repeat")
+        distinct_items(joints, Joint, where, "joints")
         lengths = tuple(exact_expr(v, f"{where}: lengths[{i}]") for i, v in enumerate(self.lengths))
         if len(lengths) != len(joints):
             raise ShapeError(f"{where}: {len(lengths)} lengths for {len(joints)} joints; expected one length per phalanx")

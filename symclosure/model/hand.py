@@ -38,7 +38,7 @@ import sympy
 from symclosure.errors import InputError
 from symclosure.model.contacts import Contact
 from symclosure.model.evaluate import CompiledMatrix
-from symclosure.model.fingers import Finger, finger_jacobian, phalanx_frames, phalanx_point
+from symclosure.model.fingers import Finger, distinct_items, finger_jacobian, phalanx_frames, phalanx_point
 from symclosure.model.objects import GraspedObject, contact_row, pose_symbols
 from symclosure.model.quantities import Angle, angle, exact_expr
 from symclosure.model.transmission import (
@@ -72,16 +72,11 @@ class Hand:
 
     def __post_init__(self):
         fingers = tuple(self.fingers)
-        for i, f in enumerate(fingers):
-            if not isinstance(f, Finger):
-                raise InputError(f"hand {self.name}: fingers[{i}] is {type(f).__name__}; expected a Finger")
-        names = [f.name for f in fingers]
-        if len(set(names)) != len(names):
-            raise InputError(f"hand {self.name}: finger names {names} repeat")
+        distinct_items(fingers, Finger, f"hand {self.name}", "fingers")
         joints = [j.name for f in fingers for j in f.joints]
         dup = sorted({j for j in joints if joints.count(j) > 1})
         if dup:
-            raise InputError(f"hand {self.name}: joint names {dup} are used by several fingers")
+            raise InputError(f"hand {self.name}: joint names {', '.join(dup)} are used by several fingers")
         clash = sorted(set(joints) & set(pose_symbols()))
         if clash:
             raise InputError(f"hand {self.name}: joint names {clash} are object pose coordinates; rename them")
