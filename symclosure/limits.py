@@ -95,5 +95,6 @@ SWEEP_RETRIES = 3
 #: Most r x r minors of M(x) computed for one boundary study (r the generic rank of M).
 MAX_MINORS = 5_000
 
-#: Highest degree of a minor (or denominator) whose real roots a boundary study isolates.
-MAX_BOUNDARY_DEGREE = 400
+#: Highest degree of a minor (or denominator) whose real roots a boundary study isolates
+#: (a Chebyshev minor of degree 61, 60 real roots in [-1, 1], takes about 3.5 s of CPU; 101: 11 s, 151: 37 s).
+MAX_BOUNDARY_DEGREE = 64

@@ -38,6 +38,7 @@ form-closed for s in (sqrt(2), 2]
 
 from __future__ import annotations
 
+import functools
 import itertools
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -132,7 +133,14 @@ class Boundaries:
 
 
 def _show(v) -> str:
+    if isinstance(v, sympy.CRootOf):  # sympy prints its polynomial afresh each time: slow at high degree
+        return f"CRootOf({_show_poly(v.poly)}, {v.index})"
     return sympy.sstr(v)
+
+
+@functools.lru_cache(maxsize=256)
+def _show_poly(p: sympy.Poly) -> str:
+    return sympy.sstr(p.as_expr())
 
 
 # -- exact real roots ----------------------------------------------------------------------------
@@ -213,7 +221,11 @@ def _between(left, right):
 def _roots_in(p: sympy.Poly, low, high) -> list[_Root]:
     out = []
     exprs = p.real_roots()
-    for ((a, b), _mult), expr in zip(p.intervals(), exprs):
+    if all(isinstance(e, sympy.CRootOf) for e in exprs):  # the isolating intervals sympy found already
+        spans = [(e._get_interval().a, e._get_interval().b) for e in exprs]
+    else:  # degree <= 2: radicals or rationals, cheap to isolate again
+        spans = [ab for ab, _mult in p.intervals()]
+    for (a, b), expr in zip(spans, exprs):
         r = _Root(p, a, b, expr)
         if r.rational:
             if low < r.a < high:
@@ -401,6 +413,33 @@ def _factors(polys, x) -> list[sympy.Poly]:
 # -- the 1-D study ---------------------------------------------------------------------------------
 
 
+def _rational_evaluate(M, x, written):
+    """M at a rational v from each entry's cancelled numerator and denominator (FLINT), refusing v
+    where a denominator as written vanishes (``written``: fmpq_poly): then it is M(v) exactly, and
+    fast where sympy's substitution into a polynomial of degree 60 takes 60 ms an entry."""
+    import flint
+
+    parts = []
+    for e in M:
+        num, den = sympy.fraction(sympy.cancel(sympy.together(e)))
+        parts.append((_to_flint(sympy.Poly(num, x, domain="QQ")), _to_flint(sympy.Poly(den, x, domain="QQ"))))
+    symbolic = _default_evaluate(M, x)
+
+    def evaluate(v):
+        if not isinstance(v, sympy.Rational):
+            return symbolic(v)
+        q = flint.fmpq(int(v.p), int(v.q))
+        if any(d(q) == 0 for d in written):
+            raise ZeroDivisionError  # a denominator of M vanishes at v
+        out = []
+        for n, d in parts:
+            c = n(q) / d(q)
+            out.append(sympy.Rational(int(c.p), int(c.q)))
+        return sympy.Matrix(M.shape[0], M.shape[1], out)
+
+    return evaluate
+
+
 def _default_evaluate(M, x):
     def evaluate(v):
         A = M.xreplace({x: v})
@@ -517,9 +556,10 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
     if other:
         raise InputError(f"M depends on {', '.join(other)} besides {x}; give their values")
     name = name or str(x)
-    evaluate = evaluate or _default_evaluate(M, x)
+    given = M if evaluate is not None else None  # a given evaluate's matrices are compared with M(v)
     rows, dens = _polynomial_rows(M, x)
     dens = dens + _written_denominators(M, (x,))  # (x**2 - x)/x: x = 0 is undefined, though x - 1 is not
+    evaluate = evaluate or _rational_evaluate(M, x, [_to_flint(d) for d in dens])
     _r, _J, minors = _minors(rows, M.shape[1])
     checks = [c if isinstance(c, tuple) else (c, "eq", sympy.sstr(c)) for c in conditions]
     feasibility = _condition_polys([c[0] for c in checks], x)
@@ -538,12 +578,12 @@ def matrix_boundaries(M, x, low, high, *, name: str | None = None, evaluate=None
         elif isinstance(pt, _Root) and not pt.rational:
             full.append([expr, expr, True, True, *_decide_at_root(M, x, pt, checks, at_roots)])
         else:
-            v, why = _decide(evaluate, pt.a if isinstance(pt, _Root) else pt, M, x)
+            v, why = _decide(evaluate, pt.a if isinstance(pt, _Root) else pt, given, x)
             full.append([expr, expr, True, True, v, (expr,), why])
         if k + 1 < len(points):
             q = _between(pt, points[k + 1])
             _not_a_candidate(q, factors, x)
-            v, why = _decide(evaluate, q, M, x)
+            v, why = _decide(evaluate, q, given, x)
             if v in (INFEASIBLE, UNDEFINED, CANNOT_DECIDE):
                 why = f"at its interior point {name} = {_show(q)}: {why}"
             nxt = points[k + 1].expr if isinstance(points[k + 1], _Root) else points[k + 1]
@@ -634,7 +674,13 @@ def _decide_at_root(M, x, r: _Root, checks, at_roots: bool):
         sg = sn * sd
         if (kind == "eq" and sg != 0) or (kind == "ge" and sg < 0):
             return INFEASIBLE, (r.expr,), f"{label} fails there (sign {sg:+d})"
-    v, why = _decide(_default_evaluate(M, x), r.expr)
+    if isinstance(r.expr, sympy.CRootOf):
+        # The exact path encloses radicals, not CRootOf: certifying M(r) with r as CRootOf could only fail,
+        # after printing its entries (seconds at degree 60). Only the radical rebuild below can succeed.
+        v, why = CANNOT_DECIDE, (f"M could not be certified there: r is a root of {_show_poly(r.p)} "
+                                 f"(degree {r.p.degree()}) and M(r) was not rebuilt by radicals (degree <= 4 only)")
+    else:
+        v, why = _decide(_default_evaluate(M, x), r.expr)
     if v == CANNOT_DECIDE and at_roots:
         reduced = _reduced_at(M, x, r)
         if reduced is not None:

@@ -377,3 +377,31 @@ def test_a_removable_singularity_is_a_boundary_not_a_whole_interval():
     assert [(p.verdict, p.low) for p in b.pieces if p.is_point] == [("undefined", -1), ("undefined", 0)]
     x2 = sympy.Symbol("y", real=True)
     assert [str(p.as_expr()) for p in boundary_curves(_four_contacts((s**2 - s * x2) / s), s, x2)] == ["s", "s - y"]
+
+
+def test_a_minor_beyond_the_degree_limit_is_refused_naming_the_limit():
+    from symclosure.errors import LimitError
+    from symclosure.limits import MAX_BOUNDARY_DEGREE
+
+    n = MAX_BOUNDARY_DEGREE + 1
+    with pytest.raises(LimitError, match=f"degree {n} .*symclosure.limits.MAX_BOUNDARY_DEGREE = {MAX_BOUNDARY_DEGREE}"):
+        matrix_boundaries(_four_contacts(s**n - 2), s, -2, 2)
+
+
+def test_roots_beyond_radicals_are_undecided_without_trying_certify(monkeypatch):
+    # T_13(s) = s * (an irreducible of degree 12): 13 simple roots in (-1, 1), the torque changing sign at each.
+    # The 12 irrational ones are CRootOf, which the exact path cannot enclose: "cannot decide" at once, never a
+    # certify call on a matrix holding a CRootOf (at degree 61 those calls took over a minute, all failing).
+    from symclosure.core import dispatch
+
+    real = dispatch.certify
+    def no_crootof(A, *args, **kwargs):
+        assert not sympy.Matrix(A).has(sympy.CRootOf)
+        return real(A, *args, **kwargs)
+    monkeypatch.setattr(dispatch, "certify", no_crootof)
+    b = matrix_boundaries(_four_contacts(sympy.chebyshevt(13, s)), s, -1, 1)
+    points = [p for p in b.pieces if p.is_point and p.low not in (-1, 1)]
+    assert len(points) == 13 and [p.verdict for p in points].count("cannot decide") == 12
+    assert all("degree 12" in p.why and "could not be certified" in p.why for p in points if p.verdict == "cannot decide")
+    opens = [p.verdict for p in b.pieces if not p.is_point]
+    assert opens == ["not-form-closed", "form-closed"] * 7  # T_13 < 0 just right of -1 (odd degree), then alternating
