@@ -7,7 +7,10 @@ call the result :math:`\\tilde M`. The signed margin is
   the strict motion problem; its dual is :math:`\\min\\{\\|\\tilde M^T y\\|_1 : y \\ge 0,\\ \\mathbf 1^T y = 1\\}`;
 * form-closed (eq. 37): :math:`\\max\\{t : \\lambda^T \\tilde M = 0,\\ \\lambda \\ge t\\mathbf 1,\\ \\mathbf 1^T\\lambda = 1\\}`,
   the weights problem; its dual is :math:`\\min\\{s : z = \\tilde M w + s\\mathbf 1 \\ge 0,\\ \\mathbf 1^T z = 1\\}`;
-* undetermined (eq. 38): 0, proved by the strict motion problem, whose optimum is then 0.
+  ``basis_rows`` names g rows of M with a nonzero minor (rank M = g, which eq. 37 also needs);
+* undetermined (eq. 38): 0, proved by the strict motion problem, whose optimum is then 0,
+  with a nonzero motion of C = {w : M w >= 0} as its primal (from the LP's vertex, else
+  from the first-order certificate of :func:`symclosure.certify`), so C is not {0}.
 
 Each value is exact and proved optimal by a primal and a dual solution with the
 same objective. HiGHS proposes an optimal basis; the vertex and the dual on it are
@@ -93,6 +96,10 @@ class Margin:
         M as given (the verifier normalises it itself).
     method : str
         Which solver found the optimum.
+    basis_rows : tuple of int or None
+        ``WEIGHTS`` only: g rows of M whose g x g minor is nonzero, so rank M = g (eq. 37).
+        For ``MOTION`` with verdict undetermined, the primal motion is nonzero instead
+        (C is not {0}, eq. 38).
     """
 
     value: Fraction
@@ -102,6 +109,7 @@ class Margin:
     dual: dict
     matrix: tuple
     method: str
+    basis_rows: tuple | None = None
 
     def to_json(self) -> dict:
         """The JSON form read by :func:`symclosure.verify.margin.check_margin` (numbers as strings)."""
@@ -121,6 +129,8 @@ class Margin:
             "matrix": [[format_number(x) for x in row] for row in self.matrix],
             "method": self.method,
         }
+        if self.basis_rows is not None:
+            out["basis_rows"] = list(self.basis_rows)
         if not all(isinstance(x, Fraction) for row in self.matrix for x in row):
             out["field"] = "algebraic"  # entries and solutions are algebraic numbers written as sympy expressions
         return out
@@ -333,18 +343,20 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
     except UnsupportedEntryError:
         matrix = exact_matrix(M, irrational=True)
     rational = is_rational_matrix(matrix)
+    given = verdict if hasattr(verdict, "certificate") else None  # a Certification: its motion may be reused
     if not rational:
-        return _checked(_algebraic_margin(matrix, name), verify)
+        return _checked(_algebraic_margin(matrix, name, given), verify)
     N = normalised_rows(matrix)
-    return _checked(_margin(matrix, N, name, method, rational), verify)
+    return _checked(_margin(matrix, N, name, method, rational, given), verify)
 
 
-def _margin(matrix, N, name: str, method: str, rational: bool) -> Margin:
+def _margin(matrix, N, name: str, method: str, rational: bool, given=None) -> Margin:
     """The margin of normalised rows N (see :func:`certified_margin`), before the independent check."""
     n, g = len(N), len(N[0])
     problem = WEIGHTS if name == Verdict.FORM_CLOSED.value else MOTION
-    if problem == WEIGHTS and (r := _rank(matrix, g, rational)) < g:
-        raise InputError(f"verdict 'form-closed' given, but rank M = {r} < g = {g}: "
+    basis = None
+    if problem == WEIGHTS and len(basis := _basis_rows(matrix, g, rational)) < g:
+        raise InputError(f"verdict 'form-closed' given, but rank M = {len(basis)} < g = {g}: "
                          "the grasp is not form-closed at first order (eq. 37)")
     lp = margin_problem(N, problem)
     try:
@@ -366,17 +378,89 @@ def _margin(matrix, N, name: str, method: str, rational: bool) -> Margin:
         if name == Verdict.UNDETERMINED.value and _sgn(t) != 0:
             raise InputError(f"verdict 'undetermined' given, but the motion {[format_number(v) for v in w]} "
                              "is strict on every row: the grasp is not form-closed (eq. 36)")
-        if name == Verdict.UNDETERMINED.value and all(_sgn(v) > 0 for v in z[:n]) and _rank(
-                matrix, g, rational) == g:  # y / ||M_i|| > 0 with y^T N = 0, and rank g: eq. 37
-            raise InputError("verdict 'undetermined' given, but the dual weights are positive on every row and "
-                             f"rank M = g = {g}: the grasp is form-closed (eq. 37)")
+        if name == Verdict.UNDETERMINED.value and all(_sgn(v) == 0 for v in w):
+            # t = 0 proves no strict motion; a nonzero w with N w >= 0 proves C != {0} (eq. 38).
+            w = _free_motion(matrix, N, given, rational)
+            primal = {"motion": w, "t": t}
     else:
         lam, t = x[:n], x[n]
         primal, dual = {"weights": lam, "t": t}, {"motion": z[:g], "s": z[g]}
         value = t
         if not _sgn(t) > 0:
             raise InputError("verdict 'form-closed' given, but no weights are positive on every row (eq. 37)")
-    return Margin(value=value, verdict=name, problem=problem, primal=primal, dual=dual, matrix=matrix, method=used)
+    return Margin(value=value, verdict=name, problem=problem, primal=primal, dual=dual, matrix=matrix, method=used,
+                  basis_rows=None if basis is None else tuple(basis))
+
+
+def _free_motion(matrix, N, given, rational: bool) -> tuple:
+    """A nonzero w with N w >= 0 and ``max |w_j| = 1``: C is not {0}, so the grasp is not form-closed (eq. 38).
+
+    Taken from the first-order certificate (``motion``, or a lineality vector or ray of the free cone) of the
+    Certification passed in, else of :func:`symclosure.certify`; each is checked exactly here. When certify
+    proves C = {0}, the claimed verdict 'undetermined' is wrong: :class:`~symclosure.errors.InputError`.
+    """
+    w = _motion_of(given, N, rational)
+    if w is not None:
+        return w
+    from symclosure.core.dispatch import certify
+
+    result = certify([list(row) for row in matrix])
+    verdict = getattr(result, "verdict", None)
+    if verdict is Verdict.FORM_CLOSED:
+        raise InputError("verdict 'undetermined' given, but C = {w : M w >= 0} is {0} (rank M = g, positive "
+                         "weights; symclosure.certify): the grasp is form-closed (eq. 37)")
+    if verdict is None:  # Undecided: irrational M whose first order could not be decided
+        raise UnsupportedEntryError(f"margin not computed for irrational M: no nonzero motion in C was proved "
+                                    f"({getattr(result, 'reason', result)})")
+    w = _motion_of(result, N, rational)
+    if w is None:
+        raise CertificateError(f"symclosure.certify says {verdict.value}, but no motion of its certificate has "
+                               "N w >= 0 and w != 0 while the margin LP's optimum is 0; this is a bug, please "
+                               "report it with the matrix")
+    return w
+
+
+def _motion_of(result, N, rational: bool):
+    """The first candidate motion of a Certification that is complete, nonzero and in C, scaled to
+    ``max |w_j| = 1``; None if there is none."""
+    if result is None:
+        return None
+    cert, cone = getattr(result, "certificate", None), getattr(result, "free_cone", None)
+    candidates = [getattr(cert, "motion", None)]
+    if cone is not None:
+        candidates += [*cone.lineality, *cone.rays]
+    g = len(N[0])
+    for v in candidates:
+        if v is None or len(v) != g or any(x is None for x in v):
+            continue  # absent, of another shape, or with solved entries (irrational paths)
+        v = [Fraction(x) if isinstance(x, (int, Fraction)) else x for x in v]
+        if not rational:
+            v = [_sym(x) for x in v]
+        best = None
+        for x in v:
+            if _sgn(x) != 0 and (best is None or _sgn(x * x - best * best) > 0):
+                best = x
+        if best is None:
+            continue
+        norm = best if _sgn(best) > 0 else -best
+        w = tuple(x / norm for x in v) if rational else tuple(_tidy(x / norm) for x in v)
+        if all(_sgn(_row_dot(row, w, rational)) >= 0 for row in N):
+            return w
+    return None
+
+
+def _row_dot(row, w, rational: bool):
+    if rational:
+        return _dot(row, w)
+    import sympy
+
+    return _tidy(sum((_sym(a) * x for a, x in zip(row, w) if a != 0 and x != 0), sympy.Integer(0)))
+
+
+def _tidy(x):
+    from symclosure.exact.sign import tidy
+
+    return tidy(x)
 
 
 def _checked(result: Margin, verify: bool) -> Margin:
@@ -390,13 +474,13 @@ def _checked(result: Margin, verify: bool) -> Margin:
     return result
 
 
-def _algebraic_margin(matrix, name: str) -> Margin:
+def _algebraic_margin(matrix, name: str, given=None) -> Margin:
     """The margin of algebraic M; any failure to prove it becomes one UnsupportedEntryError line."""
     from symclosure.errors import SignUndecidable
 
     try:
-        return _margin(matrix, _algebraic_normalised(matrix), name, "auto", False)
-    except (InputError, CertificateError):
+        return _margin(matrix, _algebraic_normalised(matrix), name, "auto", False, given)
+    except (InputError, CertificateError, UnsupportedEntryError):
         raise
     except SignUndecidable as exc:
         raise UnsupportedEntryError(f"margin not computed for irrational M: a sign could not be proved ({exc})") from None
@@ -419,13 +503,15 @@ def _sgn(v) -> int:
     return sign(v, "margin")
 
 
-def _rank(matrix, g: int, rational: bool) -> int:
+def _basis_rows(matrix, g: int, rational: bool) -> list[int]:
+    """Independent rows of M, as many as its rank (pivots of the exact echelon form of M^T)."""
     if rational:
-        return linalg.rank([list(row) for row in matrix], g)
+        return linalg.independent_rows([list(row) for row in matrix], g)
     from sympy.polys.matrices import DomainMatrix
     import sympy
 
-    return DomainMatrix.from_Matrix(sympy.Matrix([[_sym(x) for x in row] for row in matrix]), extension=True).rank()
+    D = DomainMatrix.from_Matrix(sympy.Matrix([[_sym(x) for x in row] for row in matrix]).T, extension=True)
+    return list(D.to_field().rref()[1])
 
 
 def _sym(x):

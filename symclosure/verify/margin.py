@@ -1,29 +1,32 @@
 """The independent check of a certified margin (docs/margins.rst), from its JSON form alone.
 
 It shares no code with the solver (:mod:`symclosure.core.margin`) and imports only
-:mod:`fractions` and the verifier's own modules. From the raw matrix it rebuilds the
-normalised rows :math:`\\tilde M` (each row over its largest absolute entry) and checks,
-in plain rational arithmetic:
+:mod:`fractions`, python-flint, sympy (algebraic reports) and the verifier's own modules.
+From the raw matrix it rebuilds the normalised rows :math:`\\tilde M` (each row over its
+largest absolute entry) and checks, exactly:
 
 * ``problem = "motion"`` (not form-closed, undetermined): the primal ``motion`` w has
   :math:`|w_j| \\le 1` and :math:`\\tilde M w \\ge t`; the dual ``weights`` y are
   :math:`\\ge 0` with sum 1; and :math:`t = \\|\\tilde M^T y\\|_1`. By weak duality
   (:math:`t \\le \\tilde m_i w` summed with y gives :math:`t \\le y^T\\tilde M w \\le
   \\|\\tilde M^T y\\|_1`) both are optimal. The value is :math:`-t`; t > 0 for
-  not-form-closed, t = 0 for undetermined.
+  not-form-closed (eq. 36); for undetermined t = 0 (no strict motion) and w must be
+  nonzero, so C is not {0} and the grasp is not form-closed either (eq. 38).
 * ``problem = "weights"`` (form-closed): the primal ``weights`` :math:`\\lambda` have
   :math:`\\lambda \\ge t`, sum 1 and :math:`\\lambda^T\\tilde M = 0`; the dual ``motion``
   w and ``s`` give :math:`z = \\tilde M w + s \\ge 0` with sum 1; and t = s
-  (:math:`t = t\\,\\mathbf 1^T z \\le \\lambda^T z = s`). The value is t > 0.
+  (:math:`t = t\\,\\mathbf 1^T z \\le \\lambda^T z = s`). The value is t > 0. Eq. 37 also
+  needs rank M = g: the g rows ``basis_rows`` must have a minor proved nonzero (FLINT's
+  exact determinant; for algebraic M an Arb determinant that excludes 0). A report
+  without ``basis_rows`` (written before the key existed) has its rows chosen here.
 
 A report with ``"field": "algebraic"`` has algebraic entries, written as sympy
 expressions: they are read by the verifier's own bounded parser
-(:mod:`symclosure.verify.expressions`), and every sign is proved here, by an Arb ball
-that excludes 0 or, for a zero, by sympy's exact minimal polynomial (degree at most
-``MAX_ALGEBRAIC_DEGREE``). Without that key every entry must be rational.
-
-That the verdict itself holds is the business of the report's own check
-(:mod:`symclosure.verify.rational`): a form-closed margin needs rank M = g, proved there.
+(:mod:`symclosure.verify.expressions`), every denominator is proved nonzero, and every
+sign is proved by the oracle of :mod:`symclosure.verify.irrational`: Arb balls at
+doubling precision up to ``LIMIT_BITS``, a zero by a ball inside the separation bound
+of the number's field. A sign it cannot prove refuses the report in one line. Without
+that key every entry must be rational.
 
 >>> report = {"kind": "margin", "value": "-1", "verdict": "not-form-closed", "problem": "motion",
 ...           "matrix": [["1", "0"], ["0", "2"]], "primal": {"motion": ["1", "1"], "t": "1"},
@@ -37,11 +40,12 @@ True
 
 from __future__ import annotations
 
+import math
 import re
 import sys
 from fractions import Fraction
 
-from symclosure.verify.inputs import MAX_ENTRY_CHARS, MAX_MATRIX_ENTRIES, echo
+from symclosure.verify.inputs import MAX_ECHO, MAX_ENTRY_CHARS, MAX_MATRIX_ENTRIES, echo
 from symclosure.verify.result import CheckResult
 
 __all__ = ["MAX_MARGIN_ROWS", "check_margin"]
@@ -93,21 +97,46 @@ class _Rationals:
 
     @staticmethod
     def show(v) -> str:
-        return str(v)
+        return _cut(str(v))
+
+    @staticmethod
+    def minor_nonzero(A) -> bool:
+        """True if the square rational matrix A is nonsingular (FLINT's exact determinant)."""
+        return _fmpq_mat(A).det() != 0
+
+    @staticmethod
+    def pivot_rows(M) -> list[int]:
+        """Independent rows of M, as many as its rank: the pivots of the exact echelon form of M^T (FLINT)."""
+        R, r = _fmpq_mat(M).transpose().rref()
+        rows, j = [], 0
+        for i in range(r):
+            while R[i, j] == 0:
+                j += 1
+            rows.append(j)
+        return rows
+
+
+def _fmpq_mat(A):
+    import flint
+
+    return flint.fmpq_mat(len(A), len(A[0]), [flint.fmpq(x.numerator, x.denominator) for row in A for x in row])
 
 
 class _Algebraics:
-    """Algebraic numbers as sympy expressions: read by the verifier's own bounded parser, each sign proved
-    here (zero by sympy's exact minimal polynomial, otherwise an Arb ball that excludes 0)."""
+    """Algebraic numbers as sympy expressions: read by the verifier's own bounded parser, each sign proved by
+    the first-order irrational verifier's oracle (:mod:`symclosure.verify.irrational`): Arb balls at doubling
+    precision up to ``LIMIT_BITS``, a zero by a ball inside the separation bound of its number field."""
 
     name = "algebraic"
 
     def __init__(self):
         import sympy
 
+        from symclosure.verify.irrational import _Oracle
+
         self.sympy = sympy
         self.zero = sympy.Integer(0)
-        self._x = sympy.Dummy("x")
+        self.oracle = _Oracle([])
 
     def read(self, x, what):
         from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, degree_bound, parse
@@ -125,84 +154,55 @@ class _Algebraics:
         if d is None or d > MAX_ALGEBRAIC_DEGREE:
             raise _Fail(f"{what}: {echo(x)} is not an algebraic number of degree at most "
                         f"MAX_ALGEBRAIC_DEGREE = {MAX_ALGEBRAIC_DEGREE}")
+        for node in sympy.preorder_traversal(e):  # defined: every denominator proved nonzero (no 0/0)
+            if node.is_Pow and node.exp.is_negative and self._call(self.oracle.sign_nonzero, node.base) is None:
+                raise _Fail(f"{what}: {echo(x)} divides by a number not proved nonzero")
         return e
 
+    def _call(self, fn, *args):
+        from symclosure.verify.irrational import _Fail as _OracleFail
+
+        try:
+            return fn(*args)
+        except _OracleFail as exc:  # a subexpression it cannot enclose
+            raise _Fail(str(exc)) from None
+
     def sign(self, v) -> int:
-        sympy = self.sympy
         if v.is_Rational:
             return int(v.p > 0) - int(v.p < 0)
         from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, degree_bound
+        from symclosure.verify.irrational import LIMIT_BITS
 
         d = degree_bound(v)
         if d is None or d > MAX_ALGEBRAIC_DEGREE:
             raise _Fail(f"the sign of {echo(str(v))} needs an algebraic number of degree at most "
                         f"MAX_ALGEBRAIC_DEGREE = {MAX_ALGEBRAIC_DEGREE}")
-        s = _ball_sign(v, (64, 256))  # a ball that excludes 0 proves the sign
-        if s is not None:
-            return s
-        v = sympy.expand(sympy.radsimp(sympy.expand(v)))  # value-preserving; in Q(sqrt(3)) it usually collapses a zero to 0
-        if v.is_Rational:
-            return int(v.p > 0) - int(v.p < 0)
-        try:
-            zero = sympy.minimal_polynomial(v, self._x) == self._x  # exact: the minimal polynomial of 0 is x
-        except Exception as exc:  # noqa: BLE001 - sympy's NotAlgebraic and kin: no proof, so a problem
-            raise _Fail(f"the sign of {echo(str(v))} could not be proved ({type(exc).__name__})") from None
-        if zero:
-            return 0
-        s = _ball_sign(v, (1024, 4096))
-        if s is not None:
-            return s
-        raise _Fail(f"the sign of the nonzero number {echo(str(v))} was not proved at 4096 bits")
+        s = self._call(self.oracle.sign, v)  # balls first (precision doubling), the exact zero bound last
+        if s is None:
+            raise _Fail(f"cannot prove the sign of {echo(str(v))}: no Arb ball up to LIMIT_BITS = {LIMIT_BITS:,} "
+                        "bits excludes 0, and none is inside its field's zero bound")
+        return s
+
+    def minor_nonzero(self, A) -> bool:
+        """True if the square matrix A is proved nonsingular (an Arb determinant that excludes 0)."""
+        return self._call(self.oracle.minor_zero, A) is False
+
+    def pivot_rows(self, M) -> list[int]:
+        """Rows whose minor looks nonsingular, chosen on float midpoints (the minor is then proved)."""
+        from symclosure.verify.irrational import _at, _ball, _pivots
+
+        A = [[float(self._call(lambda x=x: _at(64, lambda: _ball(x).mid()))) for x in row] for row in M]
+        if not all(math.isfinite(a) for row in A for a in row):
+            raise _Fail("rank: an entry of M is too large to choose basis rows from; the report names no basis_rows")
+        return _pivots(A, len(M[0]))[0]
 
     def show(self, v) -> str:
-        return self.sympy.sstr(v)
+        return _cut(self.sympy.sstr(v))
 
 
-def _ball_sign(v, precisions) -> int | None:
-    import flint
-
-    old = flint.ctx.prec
-    try:
-        for prec in precisions:
-            flint.ctx.prec = prec
-            b = _arb(v)
-            if b > 0:
-                return 1
-            if b < 0:
-                return -1
-    finally:
-        flint.ctx.prec = old
-    return None
-
-
-def _arb(e):
-    """An Arb ball containing the exact value of an algebraic sympy expression (own evaluator)."""
-    import flint
-    import sympy
-
-    if isinstance(e, sympy.Rational):
-        return flint.arb(flint.fmpq(int(e.p), int(e.q)))
-    if isinstance(e, sympy.Add):
-        return sum((_arb(a) for a in e.args), flint.arb(0))
-    if isinstance(e, sympy.Mul):
-        out = flint.arb(1)
-        for a in e.args:
-            out = out * _arb(a)
-        return out
-    if isinstance(e, sympy.Pow) and isinstance(e.args[1], sympy.Rational):
-        b, ex = _arb(e.args[0]), e.args[1]
-        if ex.q != 1:
-            if not b > 0:
-                raise _Fail(f"cannot enclose {echo(str(e))}: a root of a number not proved positive")
-            b = b.root(int(ex.q))
-        p = int(ex.p)
-        return b**p if p >= 0 else 1 / b ** (-p)
-    if isinstance(e, (sympy.sin, sympy.cos)):
-        c = e.args[0] / sympy.pi
-        if isinstance(c, sympy.Rational):
-            x = flint.arb(flint.fmpq(int(c.p), int(c.q)))
-            return x.sin_pi() if isinstance(e, sympy.sin) else x.cos_pi()
-    raise _Fail(f"cannot enclose {echo(str(e))}")
+def _cut(text: str) -> str:
+    """A number's text cut to about MAX_ECHO characters (never a whole huge one in a problem line)."""
+    return text if len(text) <= MAX_ECHO else f"{text[:MAX_ECHO]}... ({len(text)} characters)"
 
 
 def _algebraic_names():
@@ -293,7 +293,33 @@ def _check_motion(N, primal, dual, verdict, checked, F=_Rationals):
         raise _Fail(f"verdict not-form-closed needs t > 0; t = {F.show(t)}")
     if verdict == "undetermined" and F.sign(t) != 0:
         raise _Fail(f"verdict undetermined needs t = 0; t = {F.show(t)} (a strict motion exists)")
+    if verdict == "undetermined":  # eq. 38: C is not {0}, or the grasp would be form-closed (eq. 37)
+        if all(F.sign(x) == 0 for x in w):
+            raise _Fail("verdict undetermined needs a nonzero primal motion w with normalised M w >= 0, "
+                        "proving the grasp is not form-closed (eq. 38); the motion is zero")
+        checked.append("the motion is nonzero with normalised M w >= 0: not form-closed (eq. 38)")
     return -t
+
+
+def _check_rank(M, basis, checked, F=_Rationals):
+    """rank M = g (eq. 37), by a g x g minor proved nonzero: of the report's ``basis_rows``, or, in a report
+    written before that key, of rows the verifier chooses itself."""
+    n, g = len(M), len(M[0])
+    if basis is None:
+        rows = F.pivot_rows(M)
+        whose = "chosen by the verifier"
+        if len(rows) < g:
+            raise _Fail(f"rank: M has rank {len(rows)} < g = {g}, so it is not form-closed (eq. 37)")
+    else:
+        if (not isinstance(basis, list) or len(basis) != g
+                or not all(isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in basis)
+                or len(set(basis)) != g):
+            raise _Fail(f"basis_rows {echo(basis)}: expected {g} distinct row indices below {n} (g = {g})")
+        rows, whose = sorted(basis), "named by the report"
+    if not F.minor_nonzero([[M[i][j] for j in range(g)] for i in rows]):
+        raise _Fail(f"rank: the minor of rows {rows} ({whose}) is not proved nonzero, so rank M = g = {g} "
+                    "is not proved (eq. 37)")
+    checked.append(f"rank M = g = {g}: the minor of rows {rows} ({whose}) is nonzero")
 
 
 def _check_weights(N, primal, dual, checked, F=_Rationals):
@@ -352,13 +378,15 @@ def check_margin(report) -> CheckResult:
             F = _Algebraics()
         else:
             F = _Rationals
-        N = _normalised(_matrix(report.get("matrix"), F), F)
+        M = _matrix(report.get("matrix"), F)
+        N = _normalised(M, F)
         checked.append(f"normalised {len(N)} x {len(N[0])} rows to unit infinity-norm ({F.name} entries)")
         primal, dual = report.get("primal"), report.get("dual")
         if problem == "motion":
             value = _check_motion(N, primal, dual, verdict, checked, F)
         else:
             value = _check_weights(N, primal, dual, checked, F)
+            _check_rank(M, report.get("basis_rows"), checked, F)
         claimed = F.read(report.get("value"), "value")
         if F.sign(claimed - value) != 0:
             raise _Fail(f"value {F.show(claimed)} is not the proved optimum {F.show(value)}")

@@ -18,6 +18,7 @@ from symclosure.verify.margin import check_margin
 SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 EQ41 = [[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]]  # Fig. 3c: form-closed
 EQ47 = [[1, -1, 0], [-1, 0, 1], [0, 1, -1]]  # Fig. 3d centred: undetermined
+SQUARE_PAIRS = [[1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1]]  # form-closed, margin 1/6
 
 
 def test_form_closed_eq41_by_hand():
@@ -80,12 +81,46 @@ def test_a_certification_may_be_passed_as_the_verdict():
         ([[1], [2]], "form-closed", "the weights problem has no optimum"),
         (EQ41, "form-closed (order 2)", "expected one of"),
         (EQ41, "undetermined", "the grasp is form-closed"),
+        (SQUARE_PAIRS, "undetermined", "the grasp is form-closed"),
     ],
 )
 def test_a_wrong_verdict_is_refused_in_one_line(M, verdict, says):
     with pytest.raises(InputError, match=None) as info:
         certified_margin(M, verdict)
     assert says in str(info.value) and "\n" not in str(info.value)
+
+
+def test_undetermined_is_refused_for_a_form_closed_grasp_whatever_the_dual():
+    # The dual vertex of SQUARE_PAIRS has zero weights (y = (1/2, 1/2, 0, ...) is optimal): the old guard, which
+    # looked for positive dual weights, let a margin of 0 through. C = {0}, so no nonzero motion exists.
+    assert certify(SQUARE_PAIRS).verdict.value == "form-closed"
+    for method in ("auto", "exact"):
+        with pytest.raises(InputError, match=r"C = \{w : M w >= 0\} is \{0\}.*form-closed \(eq. 37\)"):
+            certified_margin(SQUARE_PAIRS, "undetermined", method=method)
+    assert certified_margin(SQUARE_PAIRS, "form-closed").value == F(1, 6)
+
+
+def _in_cone(M, w):
+    return all(sum(F(a) * F(x) for a, x in zip(row, w)) >= 0 for row in M)
+
+
+@pytest.mark.parametrize("method", ["auto", "exact"])
+@pytest.mark.parametrize("M", [EQ47, [[1, 0], [-1, 0]], [[0]], [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 1]]])
+def test_an_undetermined_margin_carries_a_nonzero_motion_in_c(M, method):
+    # Eq. 38: t = 0 (no strict motion) and a nonzero w with M w >= 0 (C is not {0}), scaled to max |w_j| = 1.
+    for verdict in ("undetermined", certify(M)):
+        m = certified_margin(M, verdict, method=method)
+        w = m.primal["motion"]
+        assert m.value == 0 and max(abs(x) for x in w) == 1 and _in_cone(M, w)
+        assert check_margin(m.to_json()).ok
+
+
+def test_a_form_closed_margin_names_rows_of_a_nonsingular_minor():
+    m = certified_margin(EQ41, "form-closed")
+    rows = m.to_json()["basis_rows"]
+    assert len(rows) == 3 and sympy.Matrix([EQ41[i] for i in rows]).det() != 0
+    assert any("(named by the report)" in c for c in check_margin(m.to_json()).checked)
+    assert "basis_rows" not in certified_margin(EQ47, "undetermined").to_json()
 
 
 S3 = "sqrt(3)/2"
@@ -103,7 +138,12 @@ def test_algebraic_form_closed_by_hand():
 
 def test_algebraic_undetermined_and_not_form_closed():
     eq55 = [[0, 1, 0], ["-sqrt(3)/2", "-1/2", 0], ["sqrt(3)/2", "-1/2", 0]]  # psi_z free: undetermined
-    assert certified_margin(eq55, "undetermined").value == 0
+    m = certified_margin(eq55, "undetermined")
+    assert m.value == 0 and [abs(x) for x in m.primal["motion"]] == [0, 0, 1]  # the free psi_z
+    assert m.to_json()["field"] == "algebraic" and check_margin(m.to_json()).ok
+    closed = [[1, 0], ["-1/2", S3], ["-1/2", "-" + S3], [0, -1]]  # the tripod with a fourth normal: form-closed
+    with pytest.raises(InputError, match="the grasp is form-closed"):
+        certified_margin(closed, "undetermined")
     # (1, 0) and (sqrt(2), 1) normalise to (1, 0) and (1, 1/sqrt(2)): w = (1, 1) gives t = 1.
     assert certified_margin([[1, 0], ["sqrt(2)", 1]], "not-form-closed").value == -1
 
@@ -157,8 +197,11 @@ def test_margin_sign_follows_the_verdict_and_agrees_with_a_float_lp(M):
     m = certified_margin(M, verdict)
     assert check_margin(m.to_json()).ok
     if verdict == "undetermined":
-        assert m.value == 0
+        assert m.value == 0 and any(m.primal["motion"]) and _in_cone(M, m.primal["motion"])
         return
+    if verdict == "form-closed":
+        rows = m.basis_rows
+        assert len(rows) == len(M[0]) and sympy.Matrix([M[i] for i in rows]).det() != 0
     assert (m.value > 0) == (verdict == "form-closed") and m.value != 0
     assert abs(float(m.value) - _float_margin(M, verdict)) < 1e-7
 

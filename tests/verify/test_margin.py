@@ -21,11 +21,12 @@ FC = {
     "matrix": [["1", "-1", "0"], ["-1", "0", "1"], ["0", "1", "0"], ["0", "0", "-1"]],
     "primal": {"weights": ["1/4", "1/4", "1/4", "1/4"], "t": "1/4"}, "dual": {"motion": ["0", "0", "0"], "s": "1/4"},
 }
-# Undetermined eq. 47, with rows scaled by 2 (the verifier normalises them back): t = 0, y = 1/3 each.
+# Undetermined eq. 47, with rows scaled by 2 (the verifier normalises them back): t = 0, y = 1/3 each;
+# the motion u_x = x_1 = x_2 = 1 is nonzero with M w = 0, so C is not {0} (eq. 38).
 UND = {
     "kind": "margin", "value": "0", "verdict": "undetermined", "problem": "motion",
     "matrix": [["2", "-2", "0"], ["-1", "0", "1"], ["0", "1", "-1"]],
-    "primal": {"motion": ["0", "0", "0"], "t": "0"}, "dual": {"weights": ["1/3", "1/3", "1/3"]},
+    "primal": {"motion": ["1", "1", "1"], "t": "0"}, "dual": {"weights": ["1/3", "1/3", "1/3"]},
 }
 
 
@@ -76,6 +77,52 @@ def _forged(report, path, value):
 def test_forged_reports_fail_naming_the_fault(report, path, value, says):
     r = check_margin(_forged(report, path, value))
     assert not r.ok and says in r.problems[0], r.problems
+
+
+def test_a_form_closed_margin_must_prove_rank_g():
+    # M = [[1, 0], [-1, 0]] has rank 1: C = {(0, a)} is not {0}, yet lambda = (1/2, 1/2) > 0 has lambda^T M = 0.
+    forged = {"kind": "margin", "value": "1/2", "verdict": "form-closed", "problem": "weights",
+              "primal": {"weights": ["1/2", "1/2"], "t": "1/2"}, "dual": {"motion": ["0", "0"], "s": "1/2"},
+              "matrix": [["1", "0"], ["-1", "0"]]}
+    r = check_margin(forged)
+    assert not r.ok and "rank 1 < g = 2" in r.problems[0], r.problems
+    r = check_margin({**forged, "basis_rows": [0, 1]})  # a named minor that is zero proves nothing
+    assert not r.ok and "minor of rows [0, 1] (named by the report) is not proved nonzero" in r.problems[0]
+
+
+@pytest.mark.parametrize("basis", [[0, 1], [0, 0, 1], [0, 4, 1], [0, 1, True], "012", [0, 1, 2.0]])
+def test_malformed_basis_rows_are_refused(basis):
+    r = check_margin({**FC, "basis_rows": basis})
+    assert not r.ok and "basis_rows" in r.problems[0] and "expected 3 distinct row indices below 4" in r.problems[0]
+
+
+def test_rank_is_proved_from_named_rows_or_rows_the_verifier_chooses():
+    r = check_margin({**FC, "basis_rows": [3, 0, 1]})
+    assert r.ok and "rank M = g = 3: the minor of rows [0, 1, 3] (named by the report) is nonzero" in r.checked
+    r = check_margin(FC)  # a report written before basis_rows existed
+    assert r.ok and any("(chosen by the verifier)" in c for c in r.checked)
+    assert check_margin({**FC, "basis_rows": [0, 1, 2]}).ok  # det = -1
+    # Rows summing to 0 and a zero row: equal weights pass, but rank M = 2 < 3; naming rows 0, 1, 2 proves nothing.
+    dependent = {**FC, "matrix": [["1", "-1", "0"], ["-1", "0", "1"], ["0", "1", "-1"], ["0", "0", "0"]]}
+    assert "not proved nonzero" in check_margin({**dependent, "basis_rows": [0, 1, 2]}).problems[0]
+
+
+def test_an_undetermined_margin_must_prove_the_grasp_is_not_form_closed():
+    # Eq. 41 is form-closed (margin 1/4); t = 0 with w = 0 and y = 1/4 each "proves" 0, but w = 0 shows no motion.
+    forged = {"kind": "margin", "value": "0", "verdict": "undetermined", "problem": "motion",
+              "primal": {"motion": ["0", "0", "0"], "t": "0"}, "dual": {"weights": ["1/4", "1/4", "1/4", "1/4"]},
+              "matrix": [["1", "-1", "0"], ["-1", "0", "1"], ["0", "1", "0"], ["0", "0", "-1"]]}
+    r = check_margin(forged)
+    assert not r.ok and "needs a nonzero primal motion" in r.problems[0], r.problems
+    # Any nonzero w has some row of eq. 41 negative: forging one fails the primal check.
+    r = check_margin(_forged(forged, ("primal", "motion"), ["1", "1", "1"]))
+    assert not r.ok and "below t = 0" in r.problems[0]
+    zero = {"kind": "margin", "value": "0", "verdict": "undetermined", "problem": "motion",
+            "primal": {"motion": ["0"], "t": "0"}, "dual": {"weights": ["1"]}, "matrix": [["0"]]}
+    assert not check_margin(zero).ok
+    assert check_margin(_forged(zero, ("primal", "motion"), ["-1"])).ok  # M = 0: every w is free
+    r = check_margin(UND)
+    assert "the motion is nonzero with normalised M w >= 0: not form-closed (eq. 38)" in r.checked
 
 
 def test_a_form_closed_margin_of_zero_is_refused():
@@ -221,3 +268,56 @@ def test_irrational_entries_without_the_algebraic_field_are_refused():
     del report["field"]
     r = check_margin(report)
     assert not r.ok and "not an exact rational" in r.problems[0]
+
+
+def test_an_algebraic_form_closed_margin_must_prove_rank_g():
+    forged = {"kind": "margin", "field": "algebraic", "value": "1/2", "verdict": "form-closed", "problem": "weights",
+              "primal": {"weights": ["1/2", "1/2"], "t": "1/2"}, "dual": {"motion": ["0", "0"], "s": "1/2"},
+              "matrix": [["sqrt(2)", "0"], ["-sqrt(8)/2", "0"]]}
+    assert "rank" in check_margin(forged).problems[0]
+    r = check_margin({**forged, "basis_rows": [1, 0]})
+    assert not r.ok and "not proved nonzero" in r.problems[0]
+    r = check_margin({**ALG, "basis_rows": [2, 1]})
+    assert r.ok and "rank M = g = 2: the minor of rows [1, 2] (named by the report) is nonzero" in r.checked
+    assert any("(chosen by the verifier)" in c for c in check_margin(ALG).checked)
+
+
+# An exact zero written as an identity: 2^n (a + b + c + d)^n - (2a + 2b + 2c + 2d)^n, a..d = sqrt(2), ..., sqrt(7)
+# (degree 16). It once sent the verifier into sympy's expand/radsimp for minutes (n = 60); the oracle of
+# symclosure.verify.irrational proves it zero by a ball inside the separation bound of its field.
+def _identity(n):
+    return f"2**{n}*(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))**{n} - (2*sqrt(2)+2*sqrt(3)+2*sqrt(5)+2*sqrt(7))**{n}"
+
+
+FC_ALG = {**FC, "field": "algebraic", "dual": {"motion": ["0", "0", "1/4"], "s": "1/4"}}
+
+
+def test_an_exact_zero_written_as_an_identity_is_proved_zero():
+    report = _forged(FC_ALG, ("matrix", 0, 2), _identity(60))  # eq. 41 with a disguised 0 in row 0
+    r = check_margin(report)
+    assert r.ok, r.problems
+
+
+def test_a_zero_beyond_the_precision_limit_is_refused_in_one_line():
+    # At n = 300 the separation bound needs more than LIMIT_BITS: the sign is not proved, and the report refused.
+    r = check_margin(_forged(FC_ALG, ("matrix", 0, 2), _identity(300)))
+    assert not r.ok and r.problems[0].startswith("cannot prove the sign of") and "LIMIT_BITS = 65,536" in r.problems[0]
+    assert "\n" not in r.problems[0] and len(r.problems[0]) < 400
+
+
+def test_a_nonzero_entry_within_1e_200_of_zero_is_decided_by_balls():
+    # (cos(pi/31) - c)/10^99 with c its 100-digit rounding: nonzero, about 1e-200. It once hung in sympy's
+    # minimal_polynomial; balls at rising precision prove it nonzero, so lambda^T M is not zero (column 2).
+    import mpmath
+    from fractions import Fraction
+
+    with mpmath.workdps(120):
+        c = Fraction(int(mpmath.nint(mpmath.cos(mpmath.pi / 31) * 10**100)), 10**100)
+    r = check_margin(_forged(FC_ALG, ("matrix", 0, 2), f"(cos(pi/31) - {c})/10**99"))
+    assert not r.ok and "lambda^T (normalised M) is not zero (column 2" in r.problems[0], r.problems
+    assert len(r.problems[0]) < 300  # the number is cut, not printed whole
+
+
+def test_entries_with_denominators_proved_nonzero_are_read():
+    assert check_margin(_forged(FC_ALG, ("matrix", 2, 1), "(sqrt(2) - 1)*(sqrt(2) + 1)")).ok
+    assert check_margin(_forged(FC_ALG, ("matrix", 2, 1), "1/(sqrt(2) - 1) - sqrt(2)")).ok  # = 1
