@@ -145,7 +145,9 @@ def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int
     dask : str or distributed.Client, optional
         ``"tcp://host:8786"``, ``"local:N"`` or a Client.
     resume : path, optional
-        Directory of the chunk files; a sweep run again with it skips the finished points.
+        Directory of the chunk files; a sweep run again with it skips the finished points, after
+        checking each one's row against the plan and its report and re-verifying its verdict
+        (:meth:`~symclosure.sweep.store.ChunkStore.resumed_rows`; a chunk that fails is refused).
     reports : path, optional
         Write the full report of every point there, one JSON object a line, in grid order.
     progress : bool
@@ -201,6 +203,7 @@ def _run(spec, m, workers, client, resume, reports, progress):
     try:
         store = ChunkStore(directory, spec.to_json(), points)
         done = store.done()
+        resumed = {k: store.resumed_rows(k, spec) for k in sorted(done)}  # checked and re-verified, before any work
         todo = [k for k in range(store.count) if k not in done]
         bar = _progress(progress, points, points - sum(len(store.chunk_range(k)) for k in todo))
         try:
@@ -210,7 +213,7 @@ def _run(spec, m, workers, client, resume, reports, progress):
                 bar.stop()
         rows = []
         for k in range(store.count):
-            rows += store.rows(k)
+            rows += resumed[k] if k in resumed else store.rows(k)
         df = table(rows, spec.grid.axes)
         if reports is not None:
             _write_reports(store, Path(reports))

@@ -9,7 +9,8 @@ undetermined and the model's contacts are given by shapes, the second-order one
 The margin is :func:`symclosure.core.margin.certified_margin` where that module
 exists (None otherwise). The point's full report is a JSON object (the model's file name,
 name and SHA-256, the point, the parameters and coordinates in force, the status,
-the first- and second-order reports and the margin); its ``digest`` is the
+the first-order report with the M it is about, the second-order report and the
+margin); its ``digest`` is the
 SHA-256 of its canonical text (sorted keys, no spaces), so two sweeps agree on a
 point exactly when their digests do.
 
@@ -27,7 +28,7 @@ from dataclasses import dataclass, field
 from symclosure.errors import InputError, LimitError, SymclosureError
 from symclosure.sweep.grid import Grid
 
-__all__ = ["STATUSES", "SweepSpec", "digest", "evaluate_point", "model_for", "remember_model"]
+__all__ = ["STATUSES", "SweepSpec", "digest", "evaluate_point", "model_for", "point_matrix", "remember_model"]
 
 #: every status a point can have, in the order of the pictures' legends
 STATUSES = ("form-closed", "undetermined", "not-form-closed", "undecided", "infeasible")
@@ -118,6 +119,33 @@ def _margin(result):
     return certified_margin(result.matrix, result.verdict)
 
 
+def _setup(spec: SweepSpec, i: int, report: dict) -> tuple:
+    """The model, the coordinates in force, the grasp matrix and M at point ``i`` (``report`` filled in)."""
+    grid = spec.grid
+    texts, values = grid.texts(i), grid.point(i)
+    params = {**spec.parameters, **{n: texts[n] for n in grid.parameters if n in texts}}
+    model = model_for(spec, params)
+    report["model"]["name"] = model.name
+    known = {**model.parameters, **{n: v for n, v in values.items() if n not in grid.parameters}}
+    assignments = {n: _resolve(v, known, f"--at {n}") for n, v in spec.at.items()}
+    assignments.update({n: t for n, t in texts.items() if n not in grid.parameters})
+    report["at"] = dict(sorted(assignments.items()))
+    gm = model.matrix
+    conf = model.configuration_with(assignments)
+    return model, assignments, gm, gm.at(conf)
+
+
+def point_matrix(spec: SweepSpec, i: int) -> list[list[str]]:
+    """M at point ``i`` as the report embeds it (exact texts), derived again; InputError if it has none there.
+
+    What a resumed sweep compares a report's embedded M with (:func:`symclosure.sweep.store.check_row`).
+    """
+    from symclosure.core.certificate import format_number
+
+    _, _, _, M = _setup(spec, i, {"model": {}})
+    return [[format_number(x) for x in row] for row in M.tolist()]
+
+
 def evaluate_point(spec: SweepSpec, i: int) -> tuple[dict, dict]:
     """The table row and the full report of point ``i`` of ``spec.grid``."""
     grid = spec.grid
@@ -129,15 +157,7 @@ def evaluate_point(spec: SweepSpec, i: int) -> tuple[dict, dict]:
               "second_order": None, "margin": None}
     margin = None
     try:
-        model = model_for(spec, params)
-        report["model"]["name"] = model.name
-        known = {**model.parameters, **{n: v for n, v in values.items() if n not in grid.parameters}}
-        assignments = {n: _resolve(v, known, f"--at {n}") for n, v in spec.at.items()}
-        assignments.update({n: t for n, t in texts.items() if n not in grid.parameters})
-        report["at"] = dict(sorted(assignments.items()))
-        gm = model.matrix
-        conf = model.configuration_with(assignments)
-        M = gm.at(conf)
+        model, assignments, gm, M = _setup(spec, i, report)
     except LimitError as exc:
         report.update(status="undecided", reason=str(exc))
     except InputError as exc:  # the loops do not close, a contact does not touch, M is singular there
@@ -151,7 +171,7 @@ def evaluate_point(spec: SweepSpec, i: int) -> tuple[dict, dict]:
         row[f"{a.name}_float"] = float(values[a.name])
     mval = None if margin is None else getattr(margin, "value", None)
     row.update(status=report["status"], order=report["order"], path=report["path"],
-               margin=None if mval is None else str(mval), margin_float=_approx(mval),
+               margin=None if mval is None else report["margin"]["value"], margin_float=_approx(mval),
                reason=report["reason"], digest=digest(report))
     return row, report
 
@@ -180,7 +200,10 @@ def _decide(spec: SweepSpec, model, M, gm, assignments) -> dict:
         if isinstance(exc, AssertionError):  # a certificate that fails its own check: a bug, never a verdict
             raise
         return {"status": "undecided", "reason": f"{type(exc).__name__}: {exc}"}
-    out["first_order"] = result.to_json()
+    from symclosure.core.certificate import format_number
+
+    # M embedded (as ``certify --json`` does): the evidence a resumed sweep re-checks with symclosure.verify
+    out["first_order"] = {**result.to_json(), "M": [[format_number(x) for x in row] for row in M.tolist()]}
     out["path"] = getattr(result, "path", None)
     if not result.decided:
         return {**out, "status": "undecided", "reason": result.reason}

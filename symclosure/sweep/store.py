@@ -6,21 +6,29 @@ grid, parameters, order, chunk size) and, for each finished chunk ``k``,
 ``chunk-k.json`` (the table rows). Each is written to a temporary file and
 renamed (:func:`os.replace`), the rows last: a chunk whose rows file exists is
 complete, and a sweep killed at any moment loses only the chunks in flight.
+
+A resumed sweep trusts no chunk it did not just write (:meth:`ChunkStore.resumed_rows`,
+docs/sweeps.rst): every row is checked against the plan's point and against its
+report, and every verdict is re-verified by :mod:`symclosure.verify` from the
+certificate and the M the report embeds (eq. 36-38; order 2: §V).
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
+import math
 import os
+import re
 import tempfile
 from pathlib import Path
 
 from symclosure.errors import InputError
 
-__all__ = ["ChunkStore", "atomic_write", "chunk_size", "table"]
+__all__ = ["ChunkStore", "atomic_write", "check_row", "chunk_size", "table"]
 
-#: the manifest's format version
-VERSION = 1
+#: the manifest's format version (2: reports embed M, resumed chunks are re-verified)
+VERSION = 2
 
 #: most points in one chunk (a killed sweep loses at most this many per worker)
 MAX_CHUNK = 64
@@ -119,28 +127,201 @@ class ChunkStore:
         try:
             rows = json.loads(read_text(p, "a sweep chunk", max_bytes=1 << 30))
         except json.JSONDecodeError:
-            raise InputError(f"{p}: not a sweep chunk (invalid JSON); delete it to recompute its points") from None
+            raise InputError(f"{p}: not a sweep chunk (invalid JSON); delete {p.name} to recompute its points") from None
         if not isinstance(rows, list) or [r.get("index") if isinstance(r, dict) else None for r in rows] != \
                 list(self.chunk_range(k)):
-            raise InputError(f"{p}: not the rows of chunk {k}; delete it to recompute its points")
+            raise InputError(f"{p}: not the rows of chunk {k} (points {self.chunk_range(k).start} to "
+                             f"{self.chunk_range(k).stop - 1}); delete {p.name} to recompute its points")
+        return rows
+
+    def resumed_rows(self, k: int, spec) -> list:
+        """The rows of chunk ``k`` written by an earlier run, each checked against the plan and its evidence.
+
+        Refused (:class:`~symclosure.errors.InputError`, one line naming the chunk file and what is
+        wrong) unless every row has the fixed columns and types, the grid index and the plan's
+        exact point, and a report in ``chunk-k.jsonl`` whose SHA-256 is the row's digest, whose
+        status, order, path, reason and margin are the row's, and whose verdict the independent
+        verifier re-checks against the M it embeds (and the second-order certificate, §V).
+        """
+        rows = self.rows(k)
+        p, rp = self.rows_path(k), self.reports_path(k)
+        fix = f"delete {p.name} to recompute its points"
+        if not rp.exists():
+            raise InputError(f"{p}: its reports file {rp.name} is missing, so its verdicts have no evidence; {fix}")
+        from symclosure.files import read_text
+
+        lines = read_text(rp, "the reports of a sweep chunk", max_bytes=1 << 30).splitlines()
+        if len(lines) != len(rows):
+            raise InputError(f"{rp}: {len(lines)} reports for the {len(rows)} rows of {p.name}; {fix}")
+        for row, line in zip(rows, lines):
+            problem = check_row(spec, row, line)
+            if problem:
+                raise InputError(f"{p}: point {row.get('index')}: {problem}; {fix}")
         return rows
 
     def copy_reports(self, out) -> None:
         """Append every chunk's reports, in grid order, to the open binary file ``out``."""
         for k in range(self.count):
-            with open(self.reports_path(k), "rb") as fh:
+            rp = self.reports_path(k)
+            try:
+                fh = open(rp, "rb")
+            except OSError as exc:
+                raise InputError(f"{rp}: cannot read the reports of chunk {k} ({exc.strerror or exc}); delete "
+                                 f"{self.rows_path(k).name} too to recompute its points") from None
+            with fh:
                 while block := fh.read(1 << 20):
                     out.write(block)
+
+
+_HEX64 = re.compile(r"[0-9a-f]{64}")
+_VERDICTS = ("form-closed", "not-form-closed", "undetermined")
+
+
+def _columns(axes) -> list:
+    columns = ["index"]
+    for a in axes:
+        columns += [a.name, f"{a.name}_float"]
+    return columns + ["status", "order", "path", "margin", "margin_float", "reason", "digest"]
+
+
+def _optional_text(x) -> bool:
+    return x is None or isinstance(x, str)
+
+
+def _float(x) -> bool:
+    return isinstance(x, float) and math.isfinite(x)
+
+
+def check_row(spec, row, line: str) -> str | None:
+    """What is wrong with a resumed ``row`` and its report ``line`` (JSON), or None.
+
+    Checked: the columns and their types; the index and the exact coordinates of
+    the plan's point; the report's SHA-256 equal to the row's digest; the report's
+    model, point, status, order, path, reason and margin equal to the plan's and
+    the row's; the embedded M equal to the model's M at the point (derived again,
+    :func:`symclosure.sweep.point.point_matrix`); and each verdict re-verified by
+    :mod:`symclosure.verify` (order 1 against the embedded M, eq. 36-38; order 2
+    from its own certificate, §V; the margin by
+    :func:`symclosure.verify.margin.check_margin`).
+    """
+    from symclosure.sweep.point import STATUSES
+
+    grid = spec.grid
+    if not isinstance(row, dict) or sorted(row) != sorted(_columns(grid.axes)):
+        return f"expected the columns {', '.join(_columns(grid.axes))}"
+    i = row["index"]
+    if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < len(grid):
+        return f"index {i!r} is not a point of the grid (0 to {len(grid) - 1})"
+    values = grid.point(i)
+    for a in grid.axes:
+        if row[a.name] != str(values[a.name]):
+            return f"{a.name} is {row[a.name]!r}, the plan's point {i} has {a.name} = {values[a.name]}"
+        if not _float(row[f"{a.name}_float"]) or row[f"{a.name}_float"] != float(values[a.name]):
+            return f"{a.name}_float is {row[f'{a.name}_float']!r}, expected {float(values[a.name])!r}"
+    status, order = row["status"], row["order"]
+    if status not in STATUSES:
+        return f"status {status!r} is not one of {', '.join(STATUSES)}"
+    if order is not None and (isinstance(order, bool) or order not in (1, 2)):
+        return f"order {order!r} is not 1, 2 or null"
+    if (order is None) != (status not in _VERDICTS):
+        return f"order {order!r} with status {status}: a verdict has an order, no other status has one"
+    if order == 2 and spec.order != 2:
+        return "order 2 in a sweep run with --order 1"
+    for key in ("path", "margin"):
+        if not _optional_text(row[key]):
+            return f"{key} {row[key]!r} is not text or null"
+    if not isinstance(row["reason"], str):
+        return f"reason {row['reason']!r} is not text"
+    if (row["margin"] is None) != (row["margin_float"] is None) or not (
+            row["margin_float"] is None or _float(row["margin_float"])):
+        return f"margin_float {row['margin_float']!r} does not go with margin {row['margin']!r}"
+    if not isinstance(row["digest"], str) or not _HEX64.fullmatch(row["digest"]):
+        return f"digest {row['digest']!r} is not a SHA-256 (64 lower-case hex digits)"
+    try:
+        rec = json.loads(line)
+    except (json.JSONDecodeError, RecursionError):
+        return "its report line is not JSON"
+    if not isinstance(rec, dict) or sorted(rec) != ["digest", "index", "report"] or not isinstance(rec["report"], dict):
+        return 'its report line is not an object {"index", "digest", "report"}'
+    if rec["index"] != i or rec["digest"] != row["digest"]:
+        return "its report line is for another point or digest"
+    report = rec["report"]
+    text = json.dumps(report, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    if hashlib.sha256(text.encode("ascii")).hexdigest() != row["digest"]:
+        return "the SHA-256 of its report is not the row's digest"
+    model = report.get("model")
+    if not isinstance(model, dict) or model.get("sha256") != spec.model_sha256:
+        return "its report is about another model file (sha256)"
+    if report.get("point") != grid.texts(i):
+        return f"its report is about another point than the plan's {grid.texts(i)}"
+    for key in ("status", "order", "path", "reason"):
+        if report.get(key) != row[key]:
+            return f"the row's {key} {row[key]!r} is not its report's {report.get(key)!r}"
+    return _evidence(spec, row, report)
+
+
+def _evidence(spec, row, report) -> str | None:
+    """The verdict of ``row`` re-verified from ``report`` by the independent verifier, or what fails."""
+    from symclosure.verify.fields import embedded_matrix, same_matrix
+    from symclosure.verify.margin import check_margin
+    from symclosure.verify.order2 import check_second_order_report
+    from symclosure.verify.rational import check_report
+
+    status, margin = row["status"], report.get("margin")
+    if status not in _VERDICTS:  # infeasible, undecided: no verdict claimed, so none to verify
+        if row["margin"] is not None:
+            return f"a margin with status {status}"
+        return None
+    first = report.get("first_order")
+    if not isinstance(first, dict):
+        return "its report has no first-order certificate"
+    try:
+        M = embedded_matrix(first)
+    except ValueError as exc:
+        return f"its first-order report: {exc}"
+    from symclosure.errors import SymclosureError
+    from symclosure.sweep.point import point_matrix
+
+    try:  # the embedded M must be the model's M at the plan's point (derivation code, symclosure.model)
+        differ = same_matrix(M, point_matrix(spec, row["index"]))
+    except SymclosureError as exc:
+        return f"it claims a verdict, but the model has no M at this point ({exc})"[:400]
+    if differ:
+        return f"the M its report embeds is not the model's M at this point ({differ})"
+    want = status if row["order"] == 1 else "undetermined"
+    if first.get("verdict") != want:
+        return f"its first-order verdict {first.get('verdict')!r} is not {want!r}"
+    try:
+        res = check_report(M, first)
+    except RecursionError:
+        res = None
+    if res is None or not res.ok:
+        return ("its first-order certificate fails the independent verifier: "
+                + ("; ".join(res.problems) if res else "too deeply nested"))[:400]
+    second = report.get("second_order")
+    if row["order"] == 2:
+        if not isinstance(second, dict) or second.get("verdict") != status:
+            return f"its second-order report does not give {status}"
+        chk = check_second_order_report(second)
+        if not chk.ok:
+            return ("its second-order certificate fails the independent verifier: " + "; ".join(chk.problems))[:400]
+    if row["margin"] is None:
+        return None
+    if not isinstance(margin, dict) or margin.get("value") != row["margin"]:
+        return "the row's margin is not its report's"
+    if margin.get("verdict") != first.get("verdict") or same_matrix(margin.get("matrix") or [], M) is not None:
+        return "its margin is about another verdict or matrix than its first-order certificate"
+    chk = check_margin(margin)
+    if not chk.ok:
+        return ("its margin fails the independent verifier: " + "; ".join(chk.problems))[:400]
+    return None
 
 
 def table(rows: list, axes) -> "pandas.DataFrame":  # noqa: F821
     """The rows as a DataFrame with fixed column types, sorted by grid index."""
     import pandas as pd
 
-    columns = ["index"]
-    for a in axes:
-        columns += [a.name, f"{a.name}_float"]
-    columns += ["status", "order", "path", "margin", "margin_float", "reason", "digest"]
+    columns = _columns(axes)
     df = pd.DataFrame.from_records(rows, columns=columns)
     df = df.sort_values("index", kind="stable").reset_index(drop=True)
     types = {"index": "int64", "order": "Int64", "margin_float": "float64"}
