@@ -102,9 +102,17 @@ def _check_matrix_file(where, report, path) -> int:
             differ = same_matrix(report["M"], [list(row) for row in src.rows])
     if not problems:
         print(f"{where}: certificate verified against {path}: {report.get('verdict')}")
+        line = _model_line(report)
         if differ:  # the certificate holds for the file's M; the report says it was made for another text of M
-            print(f"  note: the M embedded in the report is not (or not provably) the matrix of {path}: {differ}; "
-                  f"the certificate was checked against {path}")
+            m = report.get("model")
+            of = f" (the M of model {_clip(m.get('name'), 60)!r}, sha256 {m.get('sha256')})" if isinstance(m, dict) \
+                else ""
+            print(f"  WARNING: the report's claim, its embedded M{of}, is NOT what was verified: that M is not (or not "
+                  f"provably) the matrix of {path} ({differ}); verified: the certificate for the M of {path}")
+        elif line:
+            print(line)
+            print("  note: that this M is the model's is not checked here: give --model FILE.toml (it re-derives M "
+                  "with the derivation code)")
         for line in result.checked:
             print(f"  checked: {line}")
         return 0
@@ -118,9 +126,9 @@ def _model_line(report) -> str | None:
     if not isinstance(m, dict):
         return None
     conf = m.get("configuration") or {}
-    at = ", ".join(f"{k} = {v}" for k, v in conf.items()) if isinstance(conf, dict) else "?"
-    return (f"  model: {m.get('name')} ({m.get('file', 'file not named')}, sha256 {m.get('sha256')}) "
-            f"at {at or 'no coordinates'}")
+    at = _at(conf) if isinstance(conf, dict) else "?"
+    return (f"  model: {_clip(m.get('name'), 60)} ({_clip(m.get('file', 'file not named'), 60)}, sha256 "
+            f"{m.get('sha256')}) at {at}")
 
 
 def _check_embedded(where, report) -> int:
@@ -153,23 +161,106 @@ def _check_embedded(where, report) -> int:
     return 0
 
 
-def _clip(text, width: int = 60) -> str:
+def _clip(text, width: int = 80) -> str:
+    """``text`` cut to about ``width`` characters: a message never echoes a huge value."""
     text = str(text)
-    return text if len(text) <= width else f"{text[:width]}... ({len(text)} characters)"
+    return text if len(text) <= width else f"{text[:width]}... ({len(text):,} characters)"
 
 
-def _same_exact(a: str, b: str, what: str) -> bool:
-    """Whether two exact entries are equal: as text, as rationals, else by the sign oracle (derivation side)."""
+def _terms(e, cap: int) -> int:
+    """An upper bound (capped at ``cap + 1``) on the number of terms of ``sympy.expand(e)``."""
+    from math import comb
+
+    if e.is_Add:
+        return min(cap + 1, sum(_terms(a, cap) for a in e.args))
+    if e.is_Mul:
+        n = 1
+        for a in e.args:
+            n = min(cap + 1, n * _terms(a, cap))
+        return n
+    if e.is_Pow and e.exp.is_Integer and e.exp > 0:
+        k = _terms(e.base, cap)
+        return cap + 1 if k > cap else min(cap + 1, comb(int(e.exp) + k - 1, k - 1))
+    if e.args:  # a function or a root: expand also works inside it
+        return min(cap + 1, 1 + sum(_terms(a, cap) for a in e.args))
+    return 1
+
+
+def _compare(a: str, b: str, what: str) -> str | None:
+    """None when two exact entries are proved equal, else why not ("differs", or "not provably equal ...").
+
+    Bounded at every step (derivation side: :mod:`symclosure.exact`, :mod:`symclosure.core.algebraic`):
+    equal texts or rationals; an Arb ball of the difference that excludes 0
+    (precision up to ``symclosure.exact.interval.MAX_PRECISION``) proves them
+    different; for algebraic entries a ball narrower than the separation bound
+    ``1 / (N U^(D-1))`` of the difference proves it 0 (at most
+    ``symclosure.core.algebraic.MAX_ZERO_TEST_BITS`` bits); otherwise the sign
+    oracle's exact cancellation, only when the expanded difference has at most
+    ``symclosure.limits.MAX_OPERATORS`` terms. Anything else is "not provably equal".
+
+    >>> _compare("sqrt(3)/2", "sqrt(3)/2", "e") is None, _compare("-1 - 3*sqrt(3)/2", "-(2 + 3*sqrt(3))/2", "e")
+    (True, None)
+    >>> _compare("sqrt(2)", "1.4142135623730951", "e")
+    'differs (proved by ball arithmetic)'
+    """
+    from flint import arb
+
+    from symclosure import limits
+    from symclosure.core.algebraic import MAX_ZERO_TEST_BITS, bound, field_degree
+    from symclosure.errors import NotAlgebraicError
+    from symclosure.exact import interval
     from symclosure.exact.parse import parse_expression
-    from symclosure.exact.sign import is_zero
+    from symclosure.exact.sign import sign
     from symclosure.verify.fields import same_matrix
 
     if same_matrix([[a]], [[b]]) is None:
-        return True
+        return None
     try:
-        return is_zero(parse_expression(a, what) - parse_expression(b, what), what)
-    except (SymclosureError, ValueError, TypeError):
-        return False  # not proved equal
+        d = parse_expression(a, what) - parse_expression(b, what)
+    except (SymclosureError, ValueError, TypeError) as exc:
+        return f"not provably equal ({_clip(exc, 120)})"
+    if d == 0:
+        return None
+    if d.is_Rational:
+        return "differs"
+    top = interval.MAX_PRECISION
+    bits, algebraic = None, False
+    try:
+        D = field_degree([d])
+        b_ = bound(d, D)
+        algebraic = True
+        with interval.working_precision(64):
+            u = b_.house if b_.house > 1 else arb(1)
+            bits = int(((arb(b_.den).log() + (D - 1) * u.log()) / arb(2).log()).upper().ceil().unique_fmpz()) + 1
+        if bits > MAX_ZERO_TEST_BITS:
+            bits = None
+        else:
+            top = max(top, 2 * bits + 128)
+    except (NotAlgebraicError, SymclosureError, ValueError, ZeroDivisionError):
+        bits = None
+    for prec in interval.precisions(top):
+        try:
+            x = interval.enclose(d, prec)
+        except (SymclosureError, ValueError, ZeroDivisionError):
+            break
+        if not x.is_finite():
+            continue
+        if x > 0 or x < 0:
+            return "differs (proved by ball arithmetic)"
+        if bits is not None:
+            with interval.working_precision(prec):
+                if x.abs_upper() < arb(2) ** (-bits):
+                    return None  # |d| below the separation bound of a nonzero algebraic number: d = 0
+    if not algebraic and _terms(d, limits.MAX_OPERATORS) <= limits.MAX_OPERATORS:
+        try:
+            return None if sign(d, what) == 0 else "differs"
+        except (SymclosureError, ValueError) as exc:
+            return f"not provably equal ({_clip(exc, 120)})"
+    why = (f"its exact zero test needs more than symclosure.core.algebraic.MAX_ZERO_TEST_BITS = "
+           f"{MAX_ZERO_TEST_BITS} bits" if algebraic and bits is None else
+           f"no ball up to {top} bits separates them, and the expanded difference would exceed "
+           f"symclosure.limits.MAX_OPERATORS = {limits.MAX_OPERATORS} terms")
+    return f"not provably equal ({why})"
 
 
 def _load_model_at(where, path, conf: dict):
@@ -209,9 +300,9 @@ def check_model(args, report) -> int:
     embedded = isinstance(report, dict) and "M" in report
     conf = block["configuration"] if block is not None else {}
     _log.info("re-derive M from %s (derivation code, symclosure.model)", path)
-    model, conf_used, digest, M, _, _ = _load_model_at(where, path, conf)
+    model, conf_used, digest, M, columns, rows = _load_model_at(where, path, conf)
     derived = [[format_number(M[i, j]) for j in range(M.cols)] for i in range(M.rows)]
-    at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
+    at = _at(conf_used)
     _log.info("verify the certificate (symclosure.verify)")
     result = check_report(report["M"] if embedded else derived, report)
     against = "the M embedded in the report" if embedded else f"M derived from {path} at its [configuration] ({at})"
@@ -221,7 +312,7 @@ def check_model(args, report) -> int:
     print(f"{where}: certificate verified against {against}: {report.get('verdict')}")
     for item in result.checked:
         print(f"  checked: {item}")
-    status = 0
+    failures = []
     if embedded:
         rows_e = report["M"]
         differ = None
@@ -229,32 +320,60 @@ def check_model(args, report) -> int:
             differ = f"{len(derived)} x {M.cols} against the report's {len(rows_e)} x {len(rows_e[0])}"
         else:
             for i, (ra, rb) in enumerate(zip(rows_e, derived)):
-                j = next((j for j, (a, b) in enumerate(zip(ra, rb))
-                          if not _same_exact(a, b, f"M[{i}][{j}]")), None)
-                if j is not None:
-                    differ = f"entry [{i}][{j}] is {_clip(rb[j])} in the model, {_clip(ra[j])} in the report"
+                for j, (a, b) in enumerate(zip(ra, rb)):
+                    why = _compare(a, b, f"M[{i}][{j}]")
+                    if why is not None:
+                        differ = (f"entry [{i}][{j}] is {_clip(rb[j], 60)} in the model, {_clip(ra[j], 60)} in the "
+                                  f"report" + ("" if why == "differs" else f": {why}"))
+                        break
+                if differ:
                     break
         if differ:
             print(f"  M re-derived from {path} at {at}: NOT the report's M ({differ})")
-            status = 1
+            failures.append("its M differs")
         else:
             print(f"  M re-derived from {path} at {at}: equal to the report's M")
     else:
         print(f"  note: the report embeds no M or configuration (made before they were embedded): M was derived "
               f"from {path} at its [configuration]")
+    for key, names in (("columns", columns), ("rows", rows)):
+        theirs = report.get(key) if isinstance(report, dict) else None
+        if theirs is not None and list(theirs) != list(names):
+            k = next((k for k, (x, y) in enumerate(zip(theirs, names)) if x != y), min(len(theirs), len(names)))
+            mine = _clip(names[k], 60) if k < len(names) else "(none)"
+            yours = _clip(theirs[k], 60) if k < len(theirs) else "(none)"
+            print(f"  {key} of M re-derived from {path}: NOT the report's ({key[:-1]} {k} is {mine!r} in the model, "
+                  f"{yours!r} in the report)")
+            failures.append(f"its {key[:-1]} names differ")
     print("  note: M comes from the model through symclosure's derivation code (symclosure.model), not from the "
           "independent verifier")
     if block is not None:
-        if block["sha256"] != digest:
-            print(f"  note: {path} is not the file the report was made from (sha256 {digest}, the report's "
-                  f"{block['sha256']})")
-        else:
-            print(f"  model file: sha256 {digest}, as in the report")
-        if block["name"] != model.name:
-            print(f"  note: the model is named {model.name!r}, the report's {block['name']!r}")
-    if status:
-        print(f"{where}: FAILS: the report is not about {path} at {at} (its M differs)")
-    return status
+        _provenance(path, block, digest, model.name)
+    if failures:
+        print(f"{where}: FAILS: the report is not about {path} at {at} ({', '.join(failures)})")
+        return 1
+    return 0
+
+
+def _at(conf: dict) -> str:
+    """A configuration in one line, each value clipped."""
+    return ", ".join(f"{_clip(k, 40)} = {_clip(v)}" for k, v in conf.items()) or "no coordinates"
+
+
+def _provenance(path, block: dict, digest: str, name: str, verified: str = "M re-derived from") -> None:
+    """The model file's digest and name against the report's claim: a WARNING when they are not the report's."""
+    if block["sha256"] == digest and block["name"] == name:
+        print(f"  model file: sha256 {digest}, as in the report")
+        return
+    claim = (f"model {_clip(block['name'], 60)!r} ({_clip(block.get('file', 'file not named'), 60)}, sha256 "
+             f"{block['sha256']})")
+    what = []
+    if block["sha256"] != digest:
+        what.append(f"{path} is not the file the report was made from (sha256 {digest})")
+    if block["name"] != name:
+        what.append(f"the model is named {_clip(name, 60)!r}")
+    print(f"  WARNING: the report claims {claim}; that claim is NOT what was verified: {'; '.join(what)}. Verified: "
+          f"the certificate for {verified} {path}")
 
 
 def _check_model_system(args, report) -> int:
@@ -276,7 +395,7 @@ def _check_model_system(args, report) -> int:
     system = system_from_model(model, conf_used)
     rest = {k: v for k, v in report.items() if k != "model"}
     result = check_second_order_report(rest, system.to_json())
-    at = ", ".join(f"{k} = {v}" for k, v in conf_used.items()) or "no coordinates"
+    at = _at(conf_used)
     if not result.ok:
         print(f"{where}: certificate FAILS against the constraint functions of {path} at {at}: "
               f"{'; '.join(result.problems)}")
@@ -287,9 +406,8 @@ def _check_model_system(args, report) -> int:
         print(f"  checked: {item}")
     print("  note: the constraint functions come from the model through symclosure's derivation code "
           "(symclosure.order2.from_model), not from the independent verifier")
-    if block is not None and block["sha256"] != digest:
-        print(f"  note: {path} is not the file the report was made from (sha256 {digest}, the report's "
-              f"{block['sha256']})")
+    if block is not None:
+        _provenance(path, block, digest, model.name, "the constraint functions re-derived from")
     return 0
 
 

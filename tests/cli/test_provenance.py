@@ -158,7 +158,7 @@ def test_matrix_file_reports_embed_m_and_check_matrix_compares(matrices_dir, tmp
     report["M"][2][0] = "5"  # the embedded M is no longer the file's (the certificate still holds for the file's)
     status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--matrix", eq41)
     assert status == 0  # the certificate holds for the file's M, and the output says the report was made for another
-    assert "note: the M embedded in the report is not (or not provably) the matrix of" in out
+    assert "WARNING: the report's claim, its embedded M, is NOT what was verified: that M is not (or not provably) the matrix of" in out
     assert "entry [2][0] differs: '5' against '0'" in out
 
 
@@ -250,3 +250,120 @@ def test_check_against_the_embedded_m_imports_no_solver(fig3c_report, tmp_path):
     r = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert r.stdout.splitlines()[-1] == "0 []"
+
+
+# ---- check --model: bounded comparison, names, provenance warnings, clipped echoes (adversarial review) ----
+
+FIG4 = str(DERIVATIONS / "fig4.toml")
+_S = "(sqrt(2)+sqrt(3)+sqrt(5)+sqrt(7))"
+_T = "(2*sqrt(2)+2*sqrt(3)+2*sqrt(5)+2*sqrt(7))"
+
+
+@pytest.fixture(scope="module")
+def fig4_30_report():
+    """`certify fig4.toml --at theta_2_1=30deg --json`: M[1][0] is sqrt(3)/2."""
+    import contextlib
+    import io
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(["certify", FIG4, "--at", "theta_2_1=30deg", "--json"]) == 0
+    report = json.loads(buf.getvalue())
+    assert report["M"][1][0] == "sqrt(3)/2"
+    return report
+
+
+def _with_entry(report, text):
+    r = json.loads(json.dumps(report))
+    r["M"][1][0] = text
+    return r
+
+
+def test_an_equal_entry_written_as_a_zero_identity_is_proved_by_the_separation_bound(fig4_30_report, tmp_path,
+                                                                                      capsys):
+    """sqrt(3)/2 + (a 60th-power identity that is 0): the derivation side used to expand it (minutes); a ball
+    narrower than the separation bound of the difference proves it 0."""
+    entry = f"sqrt(3)/2 + 2**60*{_S}**60 - {_T}**60"
+    status, out, _ = _run(capsys, "check", _write(tmp_path, _with_entry(fig4_30_report, entry)), "--model", FIG4)
+    assert status == 0, out
+    assert "equal to the report's M" in out
+
+
+def test_an_entry_whose_equality_cannot_be_proved_within_the_limits_fails_as_not_provably_equal(
+        fig4_30_report, tmp_path, capsys):
+    entry = f"sqrt(3)/2 + 2**600*{_S}**600 - {_T}**600"  # 0, but its zero test needs > MAX_ZERO_TEST_BITS
+    path = _write(tmp_path, _with_entry(fig4_30_report, entry))
+    assert _run(capsys, "check", path)[0] == 0  # the certificate itself holds for the embedded M
+    status, out, _ = _run(capsys, "check", path, "--model", FIG4)
+    assert status == 1
+    assert "NOT the report's M (entry [1][0] is sqrt(3)/2 in the model" in out
+    assert "not provably equal (its exact zero test needs more than symclosure.core.algebraic.MAX_ZERO_TEST_BITS" in out
+    assert "FAILS: the report is not about" in out and "(its M differs)" in out
+
+
+def test_a_transcendental_entry_beyond_the_expansion_limit_is_not_provably_equal(tmp_path, capsys):
+    """With a transcendental difference only balls and a bounded exact cancellation may decide."""
+    status, out, _ = _run(capsys, "certify", FIG4, "--at", "theta_2_1=1 rad", "--json")  # 1 radian: cos(1), sin(1)
+    report = json.loads(out)
+    assert status == 0 and report["M"][1][0] == "cos(1)"
+    c, c2 = "(sin(1)+cos(1)+sin(2)+cos(2))", "(2*sin(1)+2*cos(1)+2*sin(2)+2*cos(2))"
+    path = _write(tmp_path, _with_entry(report, f"cos(1) + 2**60*{c}**60 - {c2}**60"))
+    status, out, _ = _run(capsys, "check", path, "--model", FIG4)
+    assert status == 1
+    assert "not provably equal (no ball up to 4096 bits separates them, and the expanded difference would exceed " \
+           "symclosure.limits.MAX_OPERATORS = 1000 terms)" in out
+    path = _write(tmp_path, _with_entry(report, "cos(1) + sin(1)**2 + cos(1)**2 - 1"))  # cos(1), by exact cancellation
+    status, out, _ = _run(capsys, "check", path, "--model", FIG4)
+    assert status == 0 and "equal to the report's M" in out
+
+
+def test_check_model_compares_the_row_and_column_names(fig3c_report, tmp_path, capsys):
+    report = json.loads(json.dumps(fig3c_report))
+    report["columns"][1], report["columns"][2] = report["columns"][2], report["columns"][1]
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--model", FIG3C)
+    assert status == 1
+    assert "columns of M re-derived from" in out and "NOT the report's (column 1 is 'x_1' in the model, 'x_2' in " \
+                                                   "the report)" in out
+    assert "(its column names differ)" in out
+    report = json.loads(json.dumps(fig3c_report))
+    report["rows"][0], report["rows"][2] = report["rows"][2], report["rows"][0]
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--model", FIG3C)
+    assert status == 1 and "rows of M re-derived from" in out and "(its row names differ)" in out
+
+
+def test_check_model_warns_when_the_reports_model_is_not_the_one_verified(fig3c_report, tmp_path, capsys):
+    report = json.loads(json.dumps(fig3c_report))
+    report["model"].update(name="Some other hand", sha256="0" * 64, file="derivations/other.toml")
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--model", FIG3C)
+    assert status == 0  # the certificate is proved for the M checked
+    warning = [line for line in out.splitlines() if line.lstrip().startswith("WARNING:")]
+    assert len(warning) == 1, out
+    assert "the report claims model 'Some other hand' (derivations/other.toml, sha256 " + "0" * 64 + ")" in warning[0]
+    assert "that claim is NOT what was verified" in warning[0]
+    assert "is not the file the report was made from" in warning[0]
+    assert "the model is named 'Fig. 3c: geared differential, a worm drive on each jaw'" in warning[0]
+    assert "as in the report" not in out
+
+
+def test_check_matrix_warns_that_the_reports_model_m_is_not_what_was_verified(fig3c_report, tmp_path, capsys):
+    m2 = tmp_path / "m2.json"
+    m2.write_text(json.dumps({"M": [[2, -1, 0], [-2, 0, 1], [0, 1, 0], [0, 0, -1]]}))
+    status, out, _ = _run(capsys, "check", _write(tmp_path, fig3c_report), "--matrix", str(m2))
+    assert status == 0
+    warning = [line for line in out.splitlines() if line.lstrip().startswith("WARNING:")]
+    assert len(warning) == 1, out
+    assert "the report's claim, its embedded M (the M of model 'Fig. 3c: geared differential, a worm drive on each " \
+           "jaw', sha256 " + fig3c_report["model"]["sha256"] + "), is NOT what was verified" in warning[0]
+    assert "entry [0][0] differs: '1' against '2'" in warning[0]
+
+
+def test_a_long_configuration_value_is_clipped_in_the_output(fig3c_report, tmp_path, capsys):
+    report = json.loads(json.dumps(fig3c_report))
+    value = "(" * 99 + "-1" + ")" * 99  # x_1 = -1, written 200 characters long
+    report["model"]["configuration"]["x_1"] = value
+    report["M"][3] = ["0", "0", "-2"]  # and another M: the FAILS line echoes the configuration
+    report["certificate"]["weights"][3] = "1/2"
+    status, out, _ = _run(capsys, "check", _write(tmp_path, report), "--model", FIG3C)
+    assert status == 1 and "FAILS: the report is not about" in out
+    assert value not in out and "(200 characters)" in out
+    assert max(len(line) for line in out.splitlines()) < 400
