@@ -525,7 +525,7 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
             raise InputError(f"grasp {grasp.name}: the contacts depend on {', '.join(map(str, extra))}, which are "
                              f"not joints or object pose coordinates")
     solver = _loop_solver(hand) if any(d.kind == "four_bar" and d.assembly for d in hand.transmission.drives) else None
-    ev = CompiledMatrix(M, angles, others)
+    ev = CompiledMatrix(M, angles, others, rows=tuple(rows), columns=columns)  # a singular entry is named
     chk = CompiledMatrix(sympy.Matrix([[e] for e in checks]), angles, others) if checks else None
     cev = CompiledMatrix(sympy.Matrix([[F] for _, F in closures]) if closures else sympy.zeros(0, 1), angles, others)
     return GraspMatrix(

@@ -64,8 +64,8 @@ def test_singular_configuration_names_the_entry_and_the_coordinates(tmp_path, ca
     path = _model(tmp_path, FIG3C.replace("normal = [1, 0, 0]", 'normal = ["1/(x_1 + 2)", 0, 0]', 1))
     assert main(["certify", path, "--at", "x_1=-2"]) == 2
     err = capsys.readouterr().err
-    assert err == (f"symclosure: error: {path}: configuration: singular, entry [0][0] of the matrix, 1/(x_1 + 2), "
-                   "divides by zero at x_1 = -2\n")
+    assert err == (f"symclosure: error: {path}: configuration: singular, entry [0][0] (contact left (jaw1, phalanx 1), "
+                   "u_x) of the matrix, 1/(x_1 + 2), divides by zero at x_1 = -2\n")
     assert main(["certify", path, "--at", "x_1=-1"]) == 0  # elsewhere it is fine
     capsys.readouterr()
 
