@@ -115,6 +115,13 @@ def test_an_undetermined_margin_carries_a_nonzero_motion_in_c(M, method):
         assert check_margin(m.to_json()).ok
 
 
+def test_a_certification_of_another_matrix_lends_no_motion():
+    # certify(EQ47)'s motion (1, 1, 1) is checked against EQ41's rows, fails (row (0, 0, -1)), and EQ41's own
+    # first-order certificate shows C = {0}.
+    with pytest.raises(InputError, match="the grasp is form-closed"):
+        certified_margin(EQ41, certify(EQ47), method="exact")
+
+
 def test_a_form_closed_margin_names_rows_of_a_nonsingular_minor():
     m = certified_margin(EQ41, "form-closed")
     rows = m.to_json()["basis_rows"]

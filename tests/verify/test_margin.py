@@ -177,8 +177,8 @@ json_values = st.recursive(
 
 
 @settings(max_examples=200, deadline=None)
-@given(st.sampled_from([NFC, FC, UND]), st.sampled_from(["value", "verdict", "problem", "matrix", "primal", "dual"]),
-       json_values)
+@given(st.sampled_from([NFC, FC, UND]),
+       st.sampled_from(["value", "verdict", "problem", "matrix", "primal", "dual", "basis_rows"]), json_values)
 def test_any_mangled_report_gets_an_answer_never_an_exception(report, key, value):
     mangled = copy.deepcopy(report)
     mangled[key] = value
