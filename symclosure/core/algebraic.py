@@ -166,8 +166,17 @@ def _up(x: arb) -> arb:
     return arb(x.upper())
 
 
+#: Largest separation-bound integer (house powers, norms) built: 2^(4 MAX_ZERO_TEST_BITS). Past it no
+#: zero test could finish anyway, and GMP would abort the process on the conversion ("overflow in mpz").
+_HUGE_BITS = 4 * MAX_ZERO_TEST_BITS
+
+
 def _int_up(x: arb) -> int:
-    return int(x.upper().ceil().unique_fmpz())
+    up = x.upper()
+    if not up < arb(2) ** _HUGE_BITS:
+        raise NotAlgebraicError(f"a separation bound above 2^{_HUGE_BITS} (4 MAX_ZERO_TEST_BITS): no exact zero "
+                                "test can use it")
+    return int(up.ceil().unique_fmpz())
 
 
 @dataclass(frozen=True)
