@@ -125,7 +125,7 @@ def _check_fixed(path, name, value, names, gm) -> None:
 
 
 def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int = 1, dask=None, resume=None,
-          reports=None, progress: bool = False, method: str = "auto", margin: bool = True):
+          reports=None, progress: bool = False, method: str = "auto", margin: bool = True, reverify: bool = True):
     """Certify a model at every point of an exact grid.
 
     Parameters
@@ -148,6 +148,9 @@ def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int
         Directory of the chunk files; a sweep run again with it skips the finished points, after
         checking each one's row against the plan and its report and re-verifying its verdict
         (:meth:`~symclosure.sweep.store.ChunkStore.resumed_rows`; a chunk that fails is refused).
+    reverify : bool
+        Re-derive M and re-verify every resumed verdict with :mod:`symclosure.verify` (default);
+        ``False`` keeps the other checks of a resumed row but trusts its certificate (docs/sweeps.rst).
     reports : path, optional
         Write the full report of every point there, one JSON object a line, in grid order.
     progress : bool
@@ -164,10 +167,12 @@ def sweep(model, grid, *, parameters=None, at=None, order: int = 2, workers: int
         :mod:`symclosure.core.margin` is absent), ``margin_float``, ``reason``, ``digest``.
     """
     spec, m = plan(model, grid, parameters=parameters, at=at, order=order, method=method, margin=margin)
-    return run_plan(spec, m, workers=workers, dask=dask, resume=resume, reports=reports, progress=progress)
+    return run_plan(spec, m, workers=workers, dask=dask, resume=resume, reports=reports, progress=progress,
+                    reverify=reverify)
 
 
-def run_plan(spec, m, *, workers: int = 1, dask=None, resume=None, reports=None, progress: bool = False):
+def run_plan(spec, m, *, workers: int = 1, dask=None, resume=None, reports=None, progress: bool = False,
+             reverify: bool = True):
     """Run a sweep planned by :func:`plan` (``m``: its model); see :func:`sweep`."""
     if isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= 256:
         raise InputError(f"--workers {workers!r}: expected a whole number from 1 to 256")
@@ -180,7 +185,7 @@ def run_plan(spec, m, *, workers: int = 1, dask=None, resume=None, reports=None,
         else:
             client = dask
     try:
-        return _run(spec, m, workers, client, resume, reports, progress)
+        return _run(spec, m, workers, client, resume, reports, progress, reverify)
     finally:
         if isinstance(dask, str) and client is not None:
             client.close()
@@ -188,7 +193,7 @@ def run_plan(spec, m, *, workers: int = 1, dask=None, resume=None, reports=None,
                 cluster.close()
 
 
-def _run(spec, m, workers, client, resume, reports, progress):
+def _run(spec, m, workers, client, resume, reports, progress, reverify=True):
     from symclosure.sweep.point import remember_model
     from symclosure.sweep.runner import run_chunks
 
@@ -203,7 +208,7 @@ def _run(spec, m, workers, client, resume, reports, progress):
     try:
         store = ChunkStore(directory, spec.to_json(), points)
         done = store.done()
-        resumed = {k: store.resumed_rows(k, spec) for k in sorted(done)}  # checked and re-verified, before any work
+        resumed = {k: store.resumed_rows(k, spec, reverify) for k in sorted(done)}  # checked and re-verified, before any work
         todo = [k for k in range(store.count) if k not in done]
         bar = _progress(progress, points, points - sum(len(store.chunk_range(k)) for k in todo))
         try:

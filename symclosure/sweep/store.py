@@ -126,7 +126,7 @@ class ChunkStore:
         p = self.rows_path(k)
         try:
             rows = json.loads(read_text(p, "a sweep chunk", max_bytes=1 << 30))
-        except json.JSONDecodeError:
+        except (json.JSONDecodeError, RecursionError):
             raise InputError(f"{p}: not a sweep chunk (invalid JSON); delete {p.name} to recompute its points") from None
         if not isinstance(rows, list) or [r.get("index") if isinstance(r, dict) else None for r in rows] != \
                 list(self.chunk_range(k)):
@@ -134,7 +134,7 @@ class ChunkStore:
                              f"{self.chunk_range(k).stop - 1}); delete {p.name} to recompute its points")
         return rows
 
-    def resumed_rows(self, k: int, spec) -> list:
+    def resumed_rows(self, k: int, spec, reverify: bool = True) -> list:
         """The rows of chunk ``k`` written by an earlier run, each checked against the plan and its evidence.
 
         Refused (:class:`~symclosure.errors.InputError`, one line naming the chunk file and what is
@@ -142,6 +142,7 @@ class ChunkStore:
         exact point, and a report in ``chunk-k.jsonl`` whose SHA-256 is the row's digest, whose
         status, order, path, reason and margin are the row's, and whose verdict the independent
         verifier re-checks against the M it embeds (and the second-order certificate, §V).
+        ``reverify=False`` skips the last part (M derived again and the verifier: most of the time).
         """
         rows = self.rows(k)
         p, rp = self.rows_path(k), self.reports_path(k)
@@ -154,7 +155,10 @@ class ChunkStore:
         if len(lines) != len(rows):
             raise InputError(f"{rp}: {len(lines)} reports for the {len(rows)} rows of {p.name}; {fix}")
         for row, line in zip(rows, lines):
-            problem = check_row(spec, row, line)
+            try:
+                problem = check_row(spec, row, line, reverify)
+            except (RecursionError, ValueError, TypeError, ArithmeticError) as exc:  # hostile content: refused
+                problem = f"cannot be checked ({type(exc).__name__}: {str(exc)[:200]})"
             if problem:
                 raise InputError(f"{p}: point {row.get('index')}: {problem}; {fix}")
         return rows
@@ -192,7 +196,7 @@ def _float(x) -> bool:
     return isinstance(x, float) and math.isfinite(x)
 
 
-def check_row(spec, row, line: str) -> str | None:
+def check_row(spec, row, line: str, reverify: bool = True) -> str | None:
     """What is wrong with a resumed ``row`` and its report ``line`` (JSON), or None.
 
     Checked: the columns and their types; the index and the exact coordinates of
@@ -202,7 +206,7 @@ def check_row(spec, row, line: str) -> str | None:
     :func:`symclosure.sweep.point.point_matrix`); and each verdict re-verified by
     :mod:`symclosure.verify` (order 1 against the embedded M, eq. 36-38; order 2
     from its own certificate, §V; the margin by
-    :func:`symclosure.verify.margin.check_margin`).
+    :func:`symclosure.verify.margin.check_margin`); ``reverify=False`` stops before M and the verifier.
     """
     from symclosure.sweep.point import STATUSES
 
@@ -257,7 +261,7 @@ def check_row(spec, row, line: str) -> str | None:
     for key in ("status", "order", "path", "reason"):
         if report.get(key) != row[key]:
             return f"the row's {key} {row[key]!r} is not its report's {report.get(key)!r}"
-    return _evidence(spec, row, report)
+    return _evidence(spec, row, report) if reverify else None
 
 
 def _evidence(spec, row, report) -> str | None:

@@ -177,3 +177,33 @@ def test_a_forged_order_two_verdict_is_refused(tmp_path):
     _edit(tmp_path, 1, row=lambda r: r.update(status="not-form-closed"), report=forge, redigest=True)
     with pytest.raises(InputError, match=r"chunk-0000001\.json: point 1: its second-order certificate fails"):
         symclosure.sweep(MODEL, ["u_x=-1/10..1/10:3"], at=FOLLOW, resume=tmp_path, margin=False)
+
+
+def test_hostile_chunk_contents_are_one_line(fig4_dir, fig4, capsys):
+    rp, lp = _chunk(fig4, 1)
+    rp.write_text("[" * 100_000 + "]" * 100_000)
+    _refused(fig4, capsys, "chunk-0000001.json: not a sweep chunk (invalid JSON)", "delete chunk-0000001.json")
+    shutil.copy(_chunk(fig4, 0)[0], rp)  # the rows of another chunk
+    _refused(fig4, capsys, "chunk-0000001.json: not the rows of chunk 1")
+    shutil.copy(_chunk(fig4_dir, 1)[0], rp)
+    lp.write_bytes(b"\xff\xfe")
+    _refused(fig4, capsys, "chunk-0000001.jsonl")
+    rp.unlink()
+    capsys.readouterr()
+    assert main([*FIG4_ARGS, "--resume", str(fig4)]) == 0  # the rows deleted: chunk 1 recomputed, its .jsonl rewritten
+    assert json.loads(lp.read_text())["index"] == 1
+
+
+def test_reverify_false_keeps_the_other_checks_but_trusts_the_certificate(tmp_path):
+    """fig3c: a margin forged consistently passes without re-verification, a forged status never does."""
+    symclosure.sweep(FIG3C, ["x_1=-1..1:3"], resume=tmp_path)
+
+    def forge(rep):
+        rep["margin"]["value"] = "1/2"
+
+    _edit(tmp_path, 0, row=lambda r: r.update(margin="1/2", margin_float=0.5), report=forge, redigest=True)
+    df = symclosure.sweep(FIG3C, ["x_1=-1..1:3"], resume=tmp_path, reverify=False)
+    assert list(df["margin"]) == ["1/2", "1/4", "1/4"]  # trusted as written, as documented
+    _edit(tmp_path, 1, row=lambda r: r.update(status="not-form-closed"))
+    with pytest.raises(InputError, match=r"chunk-0000001\.json: point 1: the row's status"):
+        symclosure.sweep(FIG3C, ["x_1=-1..1:3"], resume=tmp_path, reverify=False)
