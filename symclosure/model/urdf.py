@@ -43,6 +43,7 @@ import io
 import logging
 import re
 import tomllib
+import warnings
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -50,6 +51,7 @@ import sympy
 
 from symclosure import limits
 from symclosure.errors import InputError, LimitError, SignUndecidable
+from symclosure.exact.parse import parse_exact
 from symclosure.exact.sign import is_zero, sign
 
 __all__ = [
@@ -80,13 +82,19 @@ def _decimal(text, where: str) -> sympy.Rational:
     """An exact rational from URDF decimal text (``"0.1"`` is 1/10), never through a float."""
     s = str(text).strip()
     if not _DECIMAL.match(s):
-        raise InputError(f"{where}: {text!r} is not a decimal number; expected e.g. 0.1, -2 or 1.5e-3")
+        raise InputError(f"{where}: {_shown(repr(text))} is not a decimal number; expected e.g. 0.1, -2 or 1.5e-3")
     m = re.search(r"[eE]([+-]?\d+)$", s)
     if m and (len(m.group(1)) > 12 or abs(int(m.group(1))) > limits.MAX_EXPONENT):
-        raise LimitError(f"{where}: the exponent of {s!r} is beyond {limits.MAX_EXPONENT}; write a plain decimal "
-                         "(limit symclosure.limits.MAX_EXPONENT)")
-    f = Fraction(s)
+        raise LimitError(f"{where}: the exponent of {_shown(s)} is beyond {limits.MAX_EXPONENT}; write a plain "
+                         "decimal (limit symclosure.limits.MAX_EXPONENT)")
+    f = parse_exact(s, where)  # THE exact reader: its digit limit (symclosure.limits.MAX_DIGITS) bounds 1e-9999
     return sympy.Rational(f.numerator, f.denominator)
+
+
+def _shown(e, width: int = 80) -> str:
+    """An echoed value in a message, cut to about ``width`` characters (``sin(10**400)`` is not printed in full)."""
+    text = e if isinstance(e, str) else sympy.sstr(e)
+    return text if len(text) <= width else f"{text[:width - 3]}... ({len(text):,} characters)"
 
 
 def _triple(element, attr: str, default: str, where: str) -> tuple:
@@ -112,7 +120,7 @@ def _zero(e, where: str) -> bool:
     try:
         return is_zero(sympy.sympify(e), where)
     except SignUndecidable:
-        raise InputError(f"{where}: cannot decide exactly whether {e} is zero; give exact decimal origins "
+        raise InputError(f"{where}: cannot decide exactly whether {_shown(e)} is zero; give exact decimal origins "
                          "whose rotations are exact (rpy = 0, or axes in the joint frame)") from None
 
 
@@ -120,7 +128,7 @@ def _sign(e, where: str) -> int:
     try:
         return sign(sympy.sympify(e), where)
     except SignUndecidable:
-        raise InputError(f"{where}: cannot decide exactly the sign of {e}") from None
+        raise InputError(f"{where}: cannot decide exactly the sign of {_shown(e)}") from None
 
 
 def _vzero(v, where: str) -> bool:
@@ -275,7 +283,7 @@ def _read(text: str, path: str, angles: dict | None = None, used: set | None = N
             for a, v in dims.items():
                 for x in (v if isinstance(v, tuple) else (v,)):
                     if x <= 0:
-                        raise InputError(f"{where}: {s.tag} {a} {x}; expected positive sizes")
+                        raise InputError(f"{where}: {s.tag} {a} {_shown(x)}; expected positive sizes")
             out.append(_Collision(lname, k + 1, c.get("name"), s.tag, xyz, rpy, dims))
         collisions[lname] = out
     transmissions = []
@@ -317,8 +325,10 @@ def _cross_check(path: str, root, joints: dict, links: dict) -> None:
     level = logger.level
     logger.setLevel(logging.CRITICAL)
     try:
-        robot = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False, build_collision_scene_graph=False,
-                                   load_meshes=False, load_collision_meshes=False).robot
+        with warnings.catch_warnings():  # its float reading of 1e400 (inf) warns on stderr; the exact reading decides
+            warnings.simplefilter("ignore", RuntimeWarning)
+            robot = yourdfpy.URDF.load(io.BytesIO(data), build_scene_graph=False, build_collision_scene_graph=False,
+                                       load_meshes=False, load_collision_meshes=False).robot
     except Exception as exc:  # noqa: BLE001 - a third-party reader: any failure is the file's, named here
         raise InputError(f"{path}: yourdfpy cannot read it ({type(exc).__name__}: {' '.join(str(exc).split())})") from None
     finally:
@@ -615,7 +625,8 @@ def _norm(d) -> sympy.Expr:
 
 
 def _vec(v) -> str:
-    return "(" + ", ".join(_text(e) for e in v) + ")"
+    """A vector in a message, each component clipped."""
+    return "(" + ", ".join(_shown(e, 60) for e in v) + ")"
 
 
 def _pad(path, frames: _Frames, c: _Collision, Rb, oj, phalanx: int, notes: list):
@@ -635,7 +646,7 @@ def _pad(path, frames: _Frames, c: _Collision, Rb, oj, phalanx: int, notes: list
     pc = pc.applyfunc(sympy.radsimp)
     local = (Rb.T * Rc).applyfunc(sympy.radsimp)
     if not _zero(pc[2], where):
-        raise InputError(f"{where}: its centre is {_text(pc[2])} off the finger's plane; expected a pad centred in "
+        raise InputError(f"{where}: its centre is {_shown(pc[2])} off the finger's plane; expected a pad centred in "
                          "the plane (z = 0 in the phalanx frame)")
     pad = {"name": name, "phalanx": phalanx}
     if c.kind == "sphere":
@@ -920,8 +931,8 @@ def _hold(joints: dict, hold: dict, transmissions, where: str, path: str) -> dic
         if j.mimic and j.name in hold:  # both held: the values must satisfy the mimic, and no coupling is left
             a, m, c = j.mimic
             if not _zero(values[j.name] - m * values[a] - c, f"{where}: hold"):
-                raise InputError(f"{where}: hold: {j.name} = {hold[j.name]} but the URDF's mimic needs "
-                                 f"{j.name} = {m}*{a} + {c} = {_text(m * values[a] + c)}")
+                raise InputError(f"{where}: hold: {j.name} = {_shown(str(hold[j.name]))} but the URDF's mimic needs "
+                                 f"{j.name} = {_shown(m, 40)}*{a} + {_shown(c, 40)} = {_shown(m * values[a] + c)}")
             out[j.name] = replace(j, mimic=None)
     for act, jl, tw in transmissions:
         for jn, _ in jl:
@@ -948,8 +959,9 @@ def _check_mimic_positions(joints: dict, conf: dict, where: str) -> None:
 
             gap = value(j.name) - m * value(a) - c
             if not _zero(gap, f"{where}: configuration"):
-                raise InputError(f"{where}: configuration: {j.name} = {conf[j.name]} but the URDF's mimic needs "
-                                 f"{j.name} = {m}*{a} + {c} = {_text(m * value(a) + c)}")
+                raise InputError(f"{where}: configuration: {j.name} = {_shown(str(conf[j.name]))} but the URDF's "
+                                 f"mimic needs {j.name} = {_shown(m, 40)}*{a} + {_shown(c, 40)} = "
+                                 f"{_shown(m * value(a) + c)}")
 
 
 # --------------------------------------------------------------------------- TOML text

@@ -772,3 +772,43 @@ def test_the_docs_example_side_file_is_valid():
     side["contacts"][0]["location"] = 0
     data, notes = urdf_to_model(text, "hand.urdf", side, ["a_1=wheel and worm drive:+1"])
     assert data["fingers"][0]["name"] == "thumb" and data["fingers"][0]["base"]["rotation"] == {"x": "90 deg"}
+
+
+@pytest.mark.parametrize("first, joint2, collisions, place", [
+    ('<origin xyz="1e-9999 0 0"/>', '<origin xyz="2 0 0"/><axis xyz="0 0 1"/>', "", "joint 'a': origin: xyz"),
+    ("", '<origin xyz="2 1e-5000 0"/><axis xyz="0 0 1"/>', "", "joint 'b': origin: xyz"),
+    ("", '<origin xyz="2 0 0" rpy="0 0 1e-1000"/><axis xyz="0 0 1"/>', "", "joint 'b': origin: rpy"),
+    ("", '<origin xyz="2 0 0"/><axis xyz="0 0 1"/>',
+     '<collision><geometry><sphere radius="1e-5000"/></geometry></collision>', "link 'p2': collision 1: sphere radius"),
+])
+def test_decimal_digits_are_bounded_by_the_exact_reader(first, joint2, collisions, place):
+    """1e-9999 is within MAX_EXPONENT but is 1/10^9999: the exact reader's MAX_DIGITS refuses it (it used to crash
+    writing the model: Python's 4,300-digit limit)."""
+    text = _finger(joint2, first=first or '<origin xyz="0 0 0"/>', collisions=collisions)
+    _refused(text, f"hand.urdf: {place}: ", exc=LimitError)
+    _refused(text, "digits as a fraction (limit symclosure.limits.MAX_DIGITS = 1,000)", exc=LimitError)
+
+
+def test_a_tiny_decimal_is_one_line_from_the_command(tmp_path, capsys):
+    urdf = tmp_path / "tiny.urdf"
+    urdf.write_text(_finger(first='<origin xyz="1e-9999 0 0"/>'))
+    assert main(["import-urdf", str(urdf), "-o", str(tmp_path / "out.toml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "INTERNAL ERROR" not in err, err
+    assert f"{urdf}: joint 'a': origin: xyz: '1e-9999' has about 10,000 digits as a fraction" in err
+    assert "symclosure.limits.MAX_DIGITS" in err
+
+
+def test_huge_values_are_clipped_in_messages(tmp_path, capsys):
+    """rpy = 1e400 is exact (10^400 rad), but a message echoing sin(10^400) must not print its 401 digits."""
+    text = _finger('<origin xyz="2 0 0" rpy="1e400 0 0"/><axis xyz="0 0 1"/>')
+    with pytest.raises(InputError) as info:
+        urdf_to_model(text, "hand.urdf", SIDE_ONE)
+    msg = str(info.value)
+    assert "joint 'b': axis (0, " in msg and "is not parallel to the finger's first axis" in msg, msg
+    assert "0" * 100 not in msg and "characters)" in msg and len(msg) < 400, msg
+    urdf = tmp_path / "big.urdf"
+    urdf.write_text(text)
+    assert main(["import-urdf", str(urdf), "-o", str(tmp_path / "out.toml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "RuntimeWarning" not in err and len(err) < 450, err
