@@ -253,3 +253,20 @@ def test_equal_of_two_different_numbers_is_false():
     # x__equal__mutmut_5 (a difference of 1 taken for 0)
     assert not _equal(S(2), S(1), "w") and not _equal(S(1), S(0), "w")
     assert _equal(S(1), S(1), "w")
+
+
+def test_strict_never_calls_an_interval_touching_zero_a_sign():
+    # x__strict__mutmut_24 (x.a >= 0): the square of an exact zero has the interval [0, tiny]
+    zero = sympy.sin(1) ** 2 + sympy.cos(1) ** 2 - 1
+    with pytest.raises(_Fail, match="is not proved nonzero"):
+        _strict(_pow(zero, 2), "w")
+    with pytest.raises(_Fail, match="is not proved nonzero"):
+        _strict(-_pow(zero, 2), "w")
+
+
+def test_strict_retries_at_a_higher_precision_after_an_interval_fails():
+    # x__strict__mutmut_23 (break for continue): at 30 digits the argument of the root holds negative
+    # numbers and the interval root fails; at 60 digits it is positive
+    tiny = sympy.sqrt(2) - sympy.Rational(int(sympy.sqrt(2 * 10**100)), 10**50)  # about 10**-50
+    assert _strict(_pow(tiny, sympy.Rational(1, 2)), "w") == 1
+    assert _strict(-_pow(tiny, sympy.Rational(1, 2)), "w") == -1
