@@ -270,3 +270,9 @@ def test_strict_retries_at_a_higher_precision_after_an_interval_fails():
     tiny = sympy.sqrt(2) - sympy.Rational(int(sympy.sqrt(2 * 10**100)), 10**50)  # about 10**-50
     assert _strict(_pow(tiny, sympy.Rational(1, 2)), "w") == 1
     assert _strict(-_pow(tiny, sympy.Rational(1, 2)), "w") == -1
+
+
+def test_strict_names_the_number_it_cannot_separate_from_zero():
+    # x__strict__mutmut_32 (the number left out of the message)
+    with pytest.raises(_Fail, match=r"^w: -1 \+ cos\(1\)\*\*2 \+ sin\(1\)\*\*2 is not proved nonzero$"):
+        _strict(sympy.sin(1) ** 2 + sympy.cos(1) ** 2 - 1, "w")
