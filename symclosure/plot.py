@@ -110,9 +110,52 @@ def _plane_polygon(m: np.ndarray, r: float = 1.0):
     return pts[np.argsort(ang)]
 
 
-def _sphere(n: int = 36) -> np.ndarray:
-    th, ph = np.meshgrid(np.linspace(0, np.pi, n), np.linspace(0, 2 * np.pi, 2 * n))
-    return np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], axis=-1).reshape(-1, 3)
+def _sphere(n: int = 4000) -> np.ndarray:
+    """n nearly evenly spread unit vectors (a Fibonacci sphere: no clustering at the poles)."""
+    k = np.arange(n) + 0.5
+    z = 1 - 2 * k / n
+    ph = np.pi * (1 + 5 ** 0.5) * k
+    r = np.sqrt(1 - z * z)
+    return np.stack([r * np.cos(ph), r * np.sin(ph), z], axis=-1)
+
+
+#: At most this many sampled permitted directions are marked in a 3-D panel.
+_SAMPLES = 12
+#: The legend entry of those marks.
+SAMPLE_LABEL = "sampled permitted directions\n(unit w' with M w' >= 0, a few marked)"
+#: The legend text of the permitted region of a 2-D panel.
+PERMITTED_LABEL = "permitted: left white (every shaded side is forbidden)"
+
+
+def _forbidden_label(row: str) -> str:
+    """The legend entry of a constraint's shaded half-plane."""
+    return f"{row}: its forbidden side (shaded)"
+
+
+def _spread_labels(points, texts, project=None, step: float = 0.12) -> list:
+    """Label places (left-aligned text) moved apart along z until no two boxes overlap on the page.
+
+    ``project(p)`` gives the page position of a 3-D point (default: drop z,
+    for tests); a box is about 0.022 of the cube's page width per character
+    wide and 0.12 of its page height high (with a margin). Greedy, in order; at most 12 moves each.
+    """
+    project = project or (lambda p: np.array([p[0], p[2]]))
+    corners = np.array([project(np.array([x, y, z])) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    span = np.ptp(corners, axis=0)
+    span[span == 0] = 1.0
+    placed, boxes = [], []
+    for p, text in zip(points, texts):
+        q = np.array(p, dtype=float)
+        for _ in range(12):
+            x, y = project(q) / span
+            w = 0.022 * len(text) * np.ptp(corners[:, 0]) / span[0]
+            hit = [b for b in boxes if x < b[0] + b[2] and b[0] < x + w and abs(y - b[1]) < 0.12]
+            if not hit:
+                break
+            q = q + np.array([0, 0, step if y >= hit[0][1] else -step])
+        placed.append(q)
+        boxes.append((x, y, w))
+    return placed
 
 
 _LABEL_BOX = dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.85)
@@ -130,13 +173,29 @@ def _panel3(ax, A, rows, columns, title, exact_lines=(), exact_rays=(), arrows=(
             ax.add_collection3d(Poly3DCollection([poly], alpha=0.08, facecolor=col, edgecolor=col, linewidths=1.2))
         d = 0.55 * m / np.linalg.norm(m)
         ax.quiver(0, 0, 0, *d, color=col, arrow_length_ratio=0.25, linewidth=2)
-        label = 0.8 * d / np.linalg.norm(d) + np.array([0, 0, 0.15 * (i - (len(A) - 1) / 2)])  # spread: fewer collisions
-        ax.text(*label, rows[i], color=col, fontsize=9, bbox=_LABEL_BOX, zorder=10)
+    from mpl_toolkits.mplot3d import proj3d
+
+    ax.view_init(elev=22, azim=-58)
+    for setter in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+        setter(-1, 1)
+
+    def project(p):
+        x, y, _ = proj3d.proj_transform(p[0], p[1], p[2], ax.get_proj())
+        return np.array([x, y])
+
+    tips = [0.8 * m / np.linalg.norm(m) if np.any(m) else None for m in A]
+    names = [rows[i] for i, t in enumerate(tips) if t is not None]
+    places = iter(_spread_labels([t for t in tips if t is not None], names, project))  # labels never stack
+    for i, t in enumerate(tips):
+        if t is not None:
+            ax.text(*next(places), rows[i], color=_COLOURS[i % len(_COLOURS)], fontsize=9, bbox=_LABEL_BOX,
+                    zorder=10)
     pts = _sphere()
-    ok = np.all(pts @ A.T >= -1e-9, axis=1)
-    if ok.any():
-        ax.scatter(*(0.95 * pts[ok]).T, s=9, color="forestgreen", alpha=0.9, depthshade=False,
-                   label="permitted directions (sampled)")
+    ok = np.flatnonzero(np.all(pts @ A.T >= -1e-9, axis=1))
+    if ok.size:
+        pick = ok[np.linspace(0, ok.size - 1, min(_SAMPLES, ok.size)).round().astype(int)]
+        ax.scatter(*(0.95 * pts[pick]).T, s=30, marker="o", facecolor="white", edgecolor="forestgreen",
+                   linewidths=1.5, depthshade=False, label=SAMPLE_LABEL)
     for v in exact_lines:
         v = v / np.linalg.norm(v)
         ax.plot(*np.stack([-v, v]).T, color="black", linewidth=3, label="free line (exact)")
@@ -167,12 +226,17 @@ def _panel2(ax, A, rows, columns, title, exact_lines=(), exact_rays=(), arrows=(
         if not np.any(m):
             continue
         ax.contourf(X, Y, (m[0] * X + m[1] * Y < 0).astype(float), levels=[0.5, 1.5], colors=[col], alpha=0.18)
+        ax.fill([], [], facecolor=col, alpha=0.3, edgecolor=col, label=_forbidden_label(rows[i]))  # legend patch
         t = np.array([-m[1], m[0]]) / np.linalg.norm(m)
         ax.plot([-2 * t[0], 2 * t[0]], [-2 * t[1], 2 * t[1]], color=col, linewidth=1.2)
-        d = 0.45 * m / np.linalg.norm(m)
+        u = m / np.linalg.norm(m)
+        d = 0.45 * u
         ax.annotate("", xy=d, xytext=(0, 0), arrowprops=dict(arrowstyle="->", color=col, linewidth=2))
-        ax.text(*(1.45 * d), rows[i], color=col, fontsize=9, ha="center", va="center", bbox=_LABEL_BOX)
-    ax.fill([], [], facecolor="white", edgecolor="#888", label="permitted: not shaded")  # a legend entry
+        ha = "left" if u[0] > 0.3 else "right" if u[0] < -0.3 else "center"  # beside the tip, clear of the arrow
+        va = "bottom" if u[1] > 0.3 else "top" if u[1] < -0.3 else "center"
+        ax.annotate(rows[i], xy=d, xytext=(6 * u[0], 6 * u[1]), textcoords="offset points", color=col, fontsize=9,
+                    ha=ha, va=va, bbox=_LABEL_BOX)
+    ax.fill([], [], facecolor="white", edgecolor="#888", label=PERMITTED_LABEL)  # a legend entry
     for v in exact_lines:
         v = v / np.linalg.norm(v)
         ax.plot([-v[0], v[0]], [-v[1], v[1]], color="black", linewidth=3, label="free line (exact)")
@@ -313,10 +377,14 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "", section: b
     ncols = 2 if k == 4 else min(k, _PER_ROW)
     nrows = -(-k // _PER_ROW)
     wrapped = textwrap.wrap(footer, width=int(max(ncols * _PANEL + 0.3, 7.0) * 14)) if footer else []
-    per_legend_row = 3 if ncols <= 2 else 5
-    extra = 0.5 + 0.22 * len(wrapped) + 0.7
+    per_legend_row = 2 if ncols <= 2 else 3
+    empty = nrows * ncols - k  # cells left empty in the last row: the legend goes there
+    fig_width = max(_PANEL * ncols + 0.3, 7.0)
+    hspace = 0.45 if nrows > 1 else 0.2  # room for the tick labels and a three-line title
+    side = min(fig_width * ((0.92 if g == 3 else 0.96) - 0.07) / (ncols + 0.42 * (ncols - 1)), 3.6)  # axes width
+    grid_height = side * (nrows + hspace * (nrows - 1))  # square panels (equal aspect): no empty bands
     with matplotlib.rc_context(_STYLE):
-        fig = plt.figure(figsize=(max(_PANEL * ncols + 0.3, 7.0), (_PANEL + 0.6) * nrows + extra + (0.7 if suptitle else 0.2)))
+        fig = plt.figure(figsize=(fig_width, grid_height + 2.0))
         for p, (kind, payload) in enumerate(drawn):
             if kind == "scene":
                 ax = fig.add_subplot(nrows, ncols, p + 1)
@@ -351,20 +419,31 @@ def plot_matrices(panels, rows, columns, path, *, suptitle: str = "", section: b
                 if lab not in labels:
                     handles.append(h)
                     labels.append(lab)
-        height = fig.get_size_inches()[1]
-        legend_rows = -(-len(labels) // per_legend_row) if handles and g >= 2 else 0
-        bottom = (0.25 + 0.22 * len(wrapped) + (0.3 * legend_rows + 0.15 if legend_rows else 0.45)) / height
+        in_slot = bool(handles) and g >= 2 and empty > 0 and nrows > 1
+        legend_rows = -(-len(labels) // per_legend_row) if handles and g >= 2 and not in_slot else 0
+        below = 0.25 + 0.22 * len(wrapped) + (0.3 * legend_rows + 0.45 if legend_rows else 0.25)  # inches
+        title_lines = max((str(d[1][0]).count("\n") + 1 for d in drawn if d[0] == "matrix"), default=2)
+        above = (0.2 + 0.2 * (suptitle.count("\n") + 1) if suptitle else 0.15) + 0.2 + 0.18 * max(title_lines, 2)
+        height = grid_height + below + above
+        fig.set_size_inches(fig_width, height)
+        bottom, top = below / height, 1 - above / height  # the headline, then the panels' titles
         if legend_rows:
             fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), per_legend_row),
                        bbox_to_anchor=(0.5, (0.12 + 0.22 * len(wrapped)) / height))
         if wrapped:
             fig.text(0.5, 0.1 / height, "\n".join(wrapped), ha="center", va="bottom", fontsize=9.5)
-        top = 1 - ((0.7 if suptitle else 0.2) + 0.55) / height  # the headline, then the panels' titles
         if g == 3 or scene is not None or len(drawn) > 1:  # 3-D axes defeat tight_layout: place the grid
             fig.subplots_adjust(left=0.07, right=0.92 if g == 3 else 0.96, bottom=bottom + 0.02, top=top,
-                                wspace=0.42, hspace=0.38 if nrows > 1 else 0.2)
+                                wspace=0.42, hspace=hspace)
         else:
             fig.tight_layout(rect=(0, bottom, 1, top))
+        if in_slot:  # no empty axes: the legend fills the free cells of the last row
+            cells = [fig.add_subplot(nrows, ncols, c) for c in (k + 1, nrows * ncols)]
+            first, last = (c.get_position() for c in cells)
+            for c in cells:
+                c.remove()
+            fig.legend(handles, labels, loc="center", ncol=1,
+                       bbox_to_anchor=((first.x0 + last.x1) / 2, (first.y0 + first.y1) / 2))
         try:  # render every format first, then write all the files or none
             rendered = {}
             for out in paths:
@@ -394,7 +473,22 @@ def _headline(result) -> str:
     return f"exact verdict: {result.verdict.value} (order {result.order})"
 
 
-def plot_system(system, path, *, neighbours: bool = True, step=PLOT_STEP, scene=None) -> list[Path]:
+def w0_title(columns, at, meaning: str = "the coordinates") -> str:
+    """The first panel's title: what w0 is, with the variables' names.
+
+    >>> print(w0_title(["u_x", "x_1"], [0, -1]))
+    w0: (u_x, x_1) = (0, -1),
+    the coordinates
+    """
+    return f"w0: ({', '.join(columns)}) = ({', '.join(map(sympy.sstr, at))}),\n{meaning}"
+
+
+#: What w0 means for a hand model's picture: its constraint functions are written in displacements.
+MODEL_W0 = "displacements from the configuration"
+
+
+def plot_system(system, path, *, neighbours: bool = True, step=PLOT_STEP, scene=None,
+                w0_meaning: str = "the coordinates") -> list[Path]:
     """Figs. 11-13 for a :class:`~symclosure.order2.constraints.ConstraintSystem`: w0 and its neighbours.
 
     The headline is the exact verdict (:func:`~symclosure.order2.second_order.certify_second_order`);
@@ -402,7 +496,9 @@ def plot_system(system, path, *, neighbours: bool = True, step=PLOT_STEP, scene=
     are the paper's §V heuristic, labelled so, and a disagreement with the
     exact verdict is explained under the panels
     (:func:`~symclosure.order2.neighbours.disagreement`). ``scene(ax)`` draws
-    the hand and the object in a first panel (:func:`grasp_scene`).
+    the hand and the object in a first panel (:func:`grasp_scene`). The first
+    title names w0's variables and what they are (``w0_meaning``: the system
+    file's coordinates, or :data:`MODEL_W0` for a hand model's displacements).
     """
     from symclosure.core.certificate import Undecided
     from symclosure.order2.neighbours import disagreement, neighbour_study
@@ -415,8 +511,7 @@ def plot_system(system, path, *, neighbours: bool = True, step=PLOT_STEP, scene=
     verdict = "undecided" if first is None else first.verdict.value
     if first is not None and first.free_cone is not None:
         lines, rays = list(first.free_cone.lineality), list(first.free_cone.rays)  # exact; drawn as floats
-    at = ", ".join(map(sympy.sstr, system.at))
-    panels = [(f"w0 = ({at})\norder 1: {verdict}", M, lines, rays, [])]
+    panels = [(f"{w0_title(system.columns, system.at, w0_meaning)}\norder 1: {verdict}", M, lines, rays, [])]
     footer = [] if isinstance(exact, Undecided) else [f"Exact: {exact.reason}."]
     if neighbours and first is not None and first.verdict.value == "undetermined":
         h = neighbour_study(system, step=step)
@@ -540,7 +635,8 @@ def grasp_scene(model, assignments=None):
             elif isinstance(pad, S.FlatPad):
                 ax.plot(*np.stack([world(pad.start), world(pad.end)]).T, color="#333", linewidth=5, zorder=2)
             else:
-                ax.plot(*world(pad.point), marker="v", color="#333", markersize=8, zorder=2)
+                ax.plot(*world(pad.point), marker="v", color="#333", markersize=8, zorder=2, linestyle="none",
+                        label="point pad (fingertip)")
         contacts = []
         for c in grasp.pairings:
             cf = grasp.contact_functions[c.name]
@@ -557,7 +653,8 @@ def grasp_scene(model, assignments=None):
             nn = n / (np.linalg.norm(n) or 1.0)
             ax.annotate("", xy=tuple(p + 0.3 * size * nn), xytext=tuple(p),
                         arrowprops=dict(arrowstyle="->", color="tab:red", linewidth=2), zorder=5)
-            ax.plot(*p, marker="o", color="tab:red", markersize=6, zorder=6)
+            ax.plot(*p, marker="o", color="tab:red", markersize=6, zorder=6, linestyle="none",
+                    label="contact (arrow: its normal, into the object)")
             ax.text(*(p - 0.16 * size * nn), name, color="tab:red", fontsize=9.5, ha="center", va="center",
                     bbox=_LABEL_BOX, zorder=7)
         ax.set_aspect("equal")
@@ -567,8 +664,8 @@ def grasp_scene(model, assignments=None):
         half = 0.75 * max(x1 - x0, y1 - y0, size, 1.0)
         ax.set_xlim(cx - half, cx + half)
         ax.set_ylim(cy - half, cy + half)
-        ax.set_xlabel("x (palm frame)")
-        ax.set_ylabel("y")
+        ax.set_xlabel("x (palm frame, model length units)")
+        ax.set_ylabel("y (model length units)")
         ax.set_title("the grasp at w0\n(contacts and normals into the object)")
 
     return draw
@@ -611,7 +708,8 @@ def plot_command(args) -> int:
             from symclosure.order2.from_model import system_from_model
 
             system = system_from_model(model, assignments)
-            paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=args.step, scene=scene)
+            paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=args.step, scene=scene,
+                                w0_meaning=MODEL_W0)
             for p in paths:
                 print(f"wrote {p}")
             return 0

@@ -146,7 +146,7 @@ def test_the_exact_verdict_is_the_headline_and_a_disagreement_is_explained(tmp_p
     (fig,) = figures
     assert fig._suptitle.get_text() == "rounder below\nexact verdict: form-closed (order 2)"
     titles = [ax.get_title() for ax in fig.axes]
-    assert titles[0] == "w0 = (0, 0)\norder 1: undetermined"
+    assert titles[0] == "w0: (x, y) = (0, 0),\nthe coordinates\norder 1: undetermined"
     assert titles[1].startswith("§V heuristic, w0 + 1/5 v:\ndoes not tend to return")
     assert "(infeasible there: phi_2 < 0)" in titles[1]
     footer = " ".join(t.get_text() for t in fig.texts)
@@ -246,3 +246,58 @@ def test_a_model_with_more_than_three_motions_is_drawn_as_the_grasp_with_its_exa
     assert {"f1 distal", "f2 proximal", "palm"} <= {t.get_text() for t in fig.axes[0].texts}
     with pytest.raises(InputError, match="g <= 3"):  # a matrix alone, without a grasp to draw, is still refused
         plot_matrices([], ["c"], ["a", "b", "c", "d"], tmp_path / "x.png")
+
+
+# -- readability review: legends say what the colours and marks are; labels never stack ----------------
+def _legend(fig):
+    return [t.get_text() for legend in fig.legends for t in legend.get_texts()]
+
+
+def test_each_shaded_half_plane_has_its_own_legend_patch(tmp_path, figures):
+    from symclosure.plot import PERMITTED_LABEL
+
+    plot_system(system_from_text(*ROUNDER, names=["above", "below"], name="r"), tmp_path / "r.png")
+    legend = _legend(figures[0])
+    assert "above: its forbidden side (shaded)" in legend and "below: its forbidden side (shaded)" in legend
+    assert PERMITTED_LABEL in legend and "permitted: not shaded" not in legend
+    fig = figures[0]
+    top = max(ax.get_position().y1 for ax in fig.axes)
+    assert 1 - top < 1.8 / fig.get_size_inches()[1]  # no empty band under the headline
+
+
+def test_sampled_directions_are_few_marked_and_explained(tmp_path, figures):
+    from symclosure.plot import _SAMPLES, SAMPLE_LABEL
+
+    plot_system(load_system(SECOND / "fig2b.toml"), tmp_path / "t.png")
+    fig = figures[0]
+    assert SAMPLE_LABEL in _legend(fig)
+    marks = [c for ax in fig.axes for c in ax.collections if c.get_label() == SAMPLE_LABEL]
+    assert marks and all(0 < len(c._offsets3d[0]) <= _SAMPLES for c in marks)
+
+
+def test_constraint_labels_are_spread_apart_and_beside_arrow_tips(tmp_path, figures):
+    from symclosure.plot import _spread_labels
+
+    a, b = _spread_labels([(0.5, 0, 0), (0.52, 0.3, 0.01)], ["contact left", "unidirectional actuator"])
+    assert abs(a[2] - b[2]) >= 0.12  # two arrows seen nearly on top of each other: labels one above the other
+    far = _spread_labels([(1, 0, 0), (-1, 0, 0)], ["a", "b"])
+    assert [list(p) for p in far] == [[1, 0, 0], [-1, 0, 0]]  # nothing to move
+    plot_system(load_system(SECOND / "fig3d.toml"), tmp_path / "a.png")
+    section = figures[0].axes[1]
+    left = next(t for t in section.texts if t.get_text() == "left")
+    assert left.get_ha() == "right" and left.xy[0] < 0  # its arrow points to -x: the text ends at the tip
+
+
+def test_the_grasp_panel_has_units_its_marks_in_the_legend_and_titles_say_what_w0_is(tmp_path, figures, capsys):
+    from symclosure.cli import main
+
+    assert main(["plot", str(ROOT / "derivations" / "fig3d.toml"), "-o", str(tmp_path / "d.png")]) == 0
+    fig = figures[0]
+    scene = fig.axes[0]
+    assert scene.get_xlabel() == "x (palm frame, model length units)" and scene.get_ylabel() == "y (model length units)"
+    legend = _legend(fig)
+    assert "point pad (fingertip)" in legend and "contact (arrow: its normal, into the object)" in legend
+    assert fig.axes[1].get_title().startswith("w0: (u_x, x_1, x_2) = (0, 0, 0),\ndisplacements from the configuration")
+    assert len(fig.axes) == 5  # five panels; the legend fills the sixth cell: no empty axes
+    assert main(["plot", str(SECOND / "fig3d.toml"), "-o", str(tmp_path / "s.png")]) == 0
+    assert figures[1].axes[0].get_title().startswith("w0: (u_x, x_1, x_2) = (0, -1, 1),\nthe coordinates")
