@@ -47,6 +47,36 @@ def axis_label(axis, model=None) -> str:
     return f"{axis.name} (model length units)"
 
 
+#: Why a sweep picture may lack exact boundaries (the subtitle says it plainly).
+WHY_EXACT = ("exact boundaries are computed only for rational coordinates (not angles or parameters), with fixed "
+             "--at values and no four-bar loops")
+
+#: The caption of the margin curve (docs/margins.rst).
+MARGIN_CAPTION = "margin > 0: form-closed (by how far); < 0: not form-closed (by how far); 0: undetermined"
+
+#: The caption of the verdict strip: its cells.
+CELL_CAPTION = "each verdict cell is centred on its grid point; the axis is clipped to the grid range"
+
+
+def _not_exact(axis, spec) -> str:
+    """Why one axis gets no exact boundaries, in plain words.
+
+    >>> from fractions import Fraction
+    >>> from types import SimpleNamespace
+    >>> from symclosure.sweep.grid import Axis
+    >>> a = Axis("theta_1", Fraction(0), Fraction(90), 10, "deg")
+    >>> _not_exact(a, SimpleNamespace(grid=SimpleNamespace(axes=[a], parameters={}), at={}))
+    'no exact boundaries: theta_1 is an angle; exact boundaries are computed only for rational coordinates (not angles or parameters), with fixed --at values and no four-bar loops'
+    """
+    if axis.unit:
+        what = f"{axis.name} is an angle"
+    elif axis.name in spec.grid.parameters:
+        what = f"{axis.name} is a model parameter"
+    else:
+        what = f"an --at coordinate follows {axis.name}"
+    return f"no exact boundaries: {what}; {WHY_EXACT}"
+
+
 def _follows(spec) -> bool:
     """Whether a fixed coordinate is an expression in the varied names (then boundaries would not follow it)."""
     names = [a.name for a in spec.grid.axes]
@@ -56,7 +86,7 @@ def _follows(spec) -> bool:
 def _boundaries_1d(spec, model):
     axis = spec.grid.axes[0]
     if axis.unit or axis.name in spec.grid.parameters or _follows(spec):
-        return None, "exact boundaries: not for this axis (an angle, a parameter, or --at following it)"
+        return None, _not_exact(axis, spec)
     try:
         from symclosure.sweep.boundaries import model_boundaries
 
@@ -71,14 +101,15 @@ def _boundaries_2d(spec, model):
 
     ax, ay = spec.grid.axes
     if ax.unit or ay.unit or spec.grid.parameters or _follows(spec):
-        return None, "exact boundaries: not for these axes (angles, parameters, or --at following them)"
+        return None, ("no exact boundaries: " + ("an --at coordinate follows the varied names" if _follows(spec)
+                                                 else "an axis is an angle or a model parameter") + "; " + WHY_EXACT)
     try:
         from symclosure.model.modelfile import parse_assignments
         from symclosure.sweep.boundaries import boundary_curves
 
         gm = model.matrix
         if gm.solver is not None:
-            return None, "exact boundaries: not with four-bar loops solved per configuration"
+            return None, "no exact boundaries: this model has four-bar loops (solved per configuration); " + WHY_EXACT
         cfg = model.configuration_with(parse_assignments([f"{k}={v}" for k, v in spec.at.items()], "--at"))
         cfg[ax.name], cfg[ay.name] = 0, 0
         vals = gm.values(cfg)
@@ -144,14 +175,18 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
         if second.any():
             notes.append("hatched: decided at order 2")
         strip.set_yticks([])
+        if len(xs) > 1 and np.nanmax(xs) > np.nanmin(xs):  # the grid range [A, B]; the end cells are halves
+            strip.set_xlim(float(np.nanmin(xs)), float(np.nanmax(xs)))
+            notes.append(CELL_CAPTION)
         strip.set_xlabel(axis_label(a, model))
         strip.set_ylabel("verdict", rotation=0, ha="right", va="center")
         m = df["margin_float"].to_numpy(dtype=float)
         if np.isfinite(m).any():
             top.plot(xs, m, color="black", linewidth=1.2, marker="." if len(xs) <= 200 else None, label="margin")
             top.axhline(0, color="grey", linewidth=0.6)
+            notes.append(MARGIN_CAPTION)
         else:
-            top.text(0.5, 0.5, "no certified margin at these points (irrational M or infeasible)", ha="center",
+            top.text(0.5, 0.5, "no certified margin at these points (--no-margin, irrational M, or infeasible)", ha="center",
                      va="center", transform=top.transAxes, color="grey")
         top.set_ylabel("certified margin\n(row-normalised M)")
         if np.isfinite(m).any() and not np.isfinite(m).all():
@@ -195,6 +230,12 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
                 ax.add_patch(Rectangle((ex[i], ey[j]), ex[i + 1] - ex[i], ey[j + 1] - ey[j], fill=False,
                                        hatch="//", edgecolor="black", linewidth=0))
             notes.append("hatched: decided at order 2")
+        fx, fy = [float(v) for v in xs], [float(v) for v in ys]
+        if min(fx) < max(fx) and min(fy) < max(fy):  # the grid ranges; cells are centred on their points
+            ax.set_xlim(min(fx), max(fx))
+            ax.set_ylim(min(fy), max(fy))
+            notes.append(CELL_CAPTION.replace("verdict cell", "cell").replace("the axis is", "the axes are")
+                         .replace("range", "ranges"))
         ax.set_xlabel(axis_label(ax_, model))
         ax.set_ylabel(axis_label(ay, model))
         if boundaries and model is not None:
@@ -216,7 +257,10 @@ def draw(df, spec, *, fmt: str = "png", model=None, boundaries: bool = True) -> 
                   title="verdict", title_fontsize=8)
     else:
         raise SymclosureError(f"a picture shows 1 or 2 varied names, this sweep has {len(axes)}")
-    fig.suptitle(title + ("\n" + "; ".join(notes) if notes else ""), fontsize=9)
+    import textwrap
+
+    lines = [line for n in notes for line in textwrap.wrap(n, 110)]  # each note on its own lines, none cut off
+    fig.suptitle(title + "".join("\n" + line for line in lines), fontsize=9)
     buf = io.BytesIO()
     fig.savefig(buf, format=fmt, dpi=130, metadata={"Software": None} if fmt == "png" else None)
     plt.close(fig)
