@@ -10,8 +10,8 @@ is what is left (eq. 36-38). :func:`plot_system` draws, for the configuration
 * g = 2: the plane, each forbidden half-plane shaded in its own colour (what
   is permitted is left white);
 * g = 3: a cube of motions, the boundary plane :math:`m_i \dot w = 0` of each
-  constraint (with an arrow towards its permitted side), the permitted
-  directions as points on the unit sphere, and the exact free cone of
+  constraint (with an arrow towards its permitted side), a few sampled
+  permitted directions marked on the unit sphere, and the exact free cone of
   :math:`w_0` (its lines and rays) in black; at a neighbour, the displacement
   direction is drawn back (green) and further (red). When the free cone is one
   line, a 2-D view along it follows (:func:`section_basis`): every row of M is
