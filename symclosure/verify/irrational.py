@@ -132,18 +132,18 @@ class _NotAlgebraic(Exception):
     pass
 
 
-def _generators(e, trig, roots):
+def _generators(e, trig, roots, cyclotomic=True):
     if isinstance(e, sympy.Rational):
         return
     if isinstance(e, (sympy.Add, sympy.Mul)):
         for a in e.args:
-            _generators(a, trig, roots)
+            _generators(a, trig, roots, cyclotomic)
     elif isinstance(e, sympy.Pow) and isinstance(e.args[1], sympy.Rational):
-        if e.args[1].q == 2 and isinstance(e.args[0], sympy.Rational):
+        if cyclotomic and e.args[1].q == 2 and isinstance(e.args[0], sympy.Rational):
             trig.add(4 * abs(int(e.args[0].p) * int(e.args[0].q)))  # sqrt(m) in Q(zeta_4m)^+
         elif e.args[1].q != 1:
             roots.add((e.args[0], int(e.args[1].q)))
-        _generators(e.args[0], trig, roots)
+        _generators(e.args[0], trig, roots, cyclotomic)
     elif e.func in (sympy.sin, sympy.cos, sympy.tan, sympy.cot) and _pi_q(e.args[0]) is not None:
         q = e.args[0] / sympy.pi / 2
         trig.add(int(q.q))
@@ -152,9 +152,16 @@ def _generators(e, trig, roots):
 
 
 def _degree(exprs):
+    """A bound on the degree of the field the numbers generate: the smaller of two sound bounds,
+    sqrt(m) inside the cyclotomic field of the angles (Q(zeta_4m)^+), or as a quadratic factor of its
+    own (the degree of a compositum is at most the product): sqrt(3599) alone has degree 2, not 3480."""
+    return min(_degree_with(exprs, True), _degree_with(exprs, False))
+
+
+def _degree_with(exprs, cyclotomic):
     trig, roots = set(), set()
     for e in exprs:
-        _generators(e, trig, roots)
+        _generators(e, trig, roots, cyclotomic)
     big = math.lcm(4, *trig) if trig else 4
     if big > 4 * MAX_PI_DENOMINATOR:  # no factoring of a huge modulus: no exact zero tests
         raise _NotAlgebraic(f"the angles' common denominator exceeds MAX_PI_DENOMINATOR = {MAX_PI_DENOMINATOR}")

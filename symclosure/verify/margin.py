@@ -178,6 +178,11 @@ class _Algebraics:
             raise _Fail(f"the sign of {echo(str(v))} needs an algebraic number of degree at most "
                         f"MAX_ALGEBRAIC_DEGREE = {MAX_ALGEBRAIC_DEGREE}")
         s = self._call(self.oracle.sign, v)  # balls first (precision doubling), the exact zero bound last
+        if s is None:  # the zero bound needs no division: v = num/den, den proved nonzero by a ball
+            num, den = self.sympy.fraction(self.sympy.together(v))
+            sd = self._call(self.oracle.sign_nonzero, den)
+            sn = self._call(self.oracle.sign, num) if sd is not None else None
+            s = None if sn is None else sn * sd
         if s is None:
             raise _Fail(f"cannot prove the sign of {echo(str(v))}: no Arb ball up to LIMIT_BITS = {LIMIT_BITS:,} "
                         "bits excludes 0, and none is inside its field's zero bound")

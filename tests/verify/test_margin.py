@@ -298,11 +298,12 @@ def test_an_exact_zero_written_as_an_identity_is_proved_zero():
     assert r.ok, r.problems
 
 
-def test_a_zero_beyond_the_precision_limit_is_refused_in_one_line():
-    # At n = 300 the separation bound needs more than LIMIT_BITS: the sign is not proved, and the report refused.
-    r = check_margin(_forged(FC_ALG, ("matrix", 0, 2), _identity(300)))
-    assert not r.ok and r.problems[0].startswith("cannot prove the sign of") and "LIMIT_BITS = 65,536" in r.problems[0]
-    assert "\n" not in r.problems[0] and len(r.problems[0]) < 400
+def test_a_zero_written_as_a_huge_identity_is_proved_zero():
+    # At n = 300 the separation bound (Q(sqrt 2, sqrt 3, sqrt 5, sqrt 7) has degree 16) proves the zero; at
+    # n = 1500 it would need 90,130 > LIMIT_BITS bits, and the zero is proved on the fraction num/den that
+    # sympy's exact arithmetic brings to 0. Either way the honest report verifies, in seconds.
+    assert check_margin(_forged(FC_ALG, ("matrix", 0, 2), _identity(300))).ok
+    assert check_margin(_forged(FC_ALG, ("matrix", 0, 2), _identity(1500))).ok
 
 
 def test_a_nonzero_entry_within_1e_200_of_zero_is_decided_by_balls():

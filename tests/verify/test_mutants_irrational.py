@@ -66,7 +66,7 @@ def test_at_sets_and_restores_the_precision():
 
 # -- the degree bound ------------------------------------------------------------------------------------
 @pytest.mark.parametrize("exprs, degree", [
-    ([S(1) / 3], 1), ([sympy.sqrt(2)], 2), ([sympy.sqrt(2), sympy.sqrt(3)], 4), ([sympy.sqrt(S(2) / 3)], 4),
+    ([S(1) / 3], 1), ([sympy.sqrt(2)], 2), ([sympy.sqrt(2), sympy.sqrt(3)], 4), ([sympy.sqrt(S(2) / 3)], 2), ([sympy.sqrt(3599)], 2),
     ([sympy.cos(sympy.pi / 7)], 6), ([sympy.tan(sympy.pi / 7)], 6), ([sympy.cbrt(2)], 3),
     ([sympy.cbrt(2), sympy.root(2, 6)], 6), ([sympy.root(3, 5), sympy.sqrt(2)], 10),
     ([sympy.cbrt(sympy.sqrt(2) + 1)], 6), ([NESTED_ZERO], 8), ([HEPTAGON_ZERO], 6),
