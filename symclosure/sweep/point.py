@@ -111,12 +111,11 @@ def _resolve(text: str, values: dict, where: str) -> str:
 
 
 def _margin(result):
-    """H4's certified margin (issue 13, item 3), or None while symclosure.core.margin does not exist."""
-    try:
-        from symclosure.core.margin import certified_margin
-    except ImportError:
-        return None
-    return certified_margin(result.matrix, result.verdict)
+    """The certified margin (issue 13, item 3; docs/margins.rst) of a first-order result; given the
+    whole result, an undetermined margin reuses its checked motion instead of certifying again."""
+    from symclosure.core.margin import certified_margin
+
+    return certified_margin(result.matrix, result)
 
 
 def _setup(spec: SweepSpec, i: int, report: dict) -> tuple:

@@ -56,7 +56,8 @@ def _assert_refusal(argv, named: Path) -> str:
     assert err.endswith("\n") and err.count("\n") == 1, err
     assert "Traceback" not in err, err
     assert str(named) in err, f"the message does not name {named}: {err}"
-    assert len(err.rstrip("\n")) <= MAX_LINE, f"{len(err)} characters: {err}"
+    # the temporary directory's path is pytest's, of any length: count the message around it
+    assert len(err.rstrip("\n").replace(str(named), named.name)) <= MAX_LINE, f"{len(err)} characters: {err}"
     return err
 
 
