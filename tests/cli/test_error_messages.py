@@ -57,7 +57,7 @@ def _assert_refusal(argv, named: Path) -> str:
     assert "Traceback" not in err, err
     assert str(named) in err, f"the message does not name {named}: {err}"
     # the temporary directory's path is pytest's, of any length: count the message around it
-    assert len(err.rstrip("\n").replace(str(named), named.name)) <= MAX_LINE, f"{len(err)} characters: {err}"
+    assert len(err.rstrip("\n").replace(str(named), Path(named).name)) <= MAX_LINE, f"{len(err)} characters: {err}"
     return err
 
 
