@@ -79,6 +79,7 @@ def _pi_q(arg):
     return fmpq(int(c.p), int(c.q)) if isinstance(c, sympy.Rational) else None
 
 
+# Deliberate twin of symclosure/exact/interval.py enclose: the verifier's own Arb evaluator (issue 10).
 def _ball(e):
     if isinstance(e, sympy.Rational):
         return arb(fmpq(int(e.p), int(e.q)))

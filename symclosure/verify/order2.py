@@ -235,6 +235,7 @@ def _strict(e, what: str) -> int:
     raise _Fail(f"{what}: {_show(e)} is not proved nonzero")
 
 
+# Deliberate twin of symclosure/exact/interval.py working_precision (the verifier shares no code with the solver).
 @contextmanager
 def _interval_dps(dps: int):
     """Interval arithmetic (``mpmath.iv``, whose precision is its own, not ``mpmath.mp``'s) at ``dps`` digits."""
