@@ -38,8 +38,9 @@ __all__ = [
     "undecided_latex",
 ]
 
-#: Rows and columns of M shown; the rest are counted, not drawn.
+#: Rows of M shown; the rest are counted, not drawn.
 MAX_ROWS = 40
+#: Columns of M shown; the rest are counted, not drawn.
 MAX_COLUMNS = 24
 #: Characters of one entry shown; a longer one is shortened, its length stated.
 MAX_ENTRY_CHARS = 40
