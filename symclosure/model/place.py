@@ -281,15 +281,20 @@ def _nearest(roots, syms, start, pre: str, what: str, contacts: str) -> dict:
     if len(roots) == 1:
         return roots[0]
     dist = [sum((_number(r[s]) - _number(start[s])) ** 2 for s in syms) for r in roots]
-    order = sorted(range(len(roots)), key=lambda i: float(sympy.N(dist[i], 30)))
-    best, second = order[0], order[1]
-    if sign(dist[second] - dist[best], f"{pre}--place {what}: the distance of two roots") == 0:
-        shown = "; ".join(", ".join(f"{s} = {_value_text(roots[i][s])}" for s in syms) for i in (best, second))
+    order = sorted(range(len(roots)), key=lambda i: float(sympy.N(dist[i], 30)))  # the float order proposes
+
+    def closer(i, j) -> int:  # the exact comparison decides
+        return sign(dist[i] - dist[j], f"{pre}--place {what}: the distance of two roots")
+
+    best = order[0]
+    for i in order[1:]:
+        if closer(i, best) < 0:
+            best = i
+    tie = next((i for i in order if i != best and closer(i, best) == 0), None)
+    if tie is not None:
+        shown = "; ".join(", ".join(f"{s} = {_value_text(roots[i][s])}" for s in syms) for i in (best, tie))
         raise InputError(f"{pre}--place {what}: several placements close contacts {contacts} ({shown}), equally near "
                          f"the configuration; give the value nearest the one wanted with --at")
-    for i in order[2:]:  # the float order proposes; the exact comparison decides
-        if sign(dist[i] - dist[best], f"{pre}--place {what}: the distance of two roots") < 0:
-            best = i
     return roots[best]
 
 
