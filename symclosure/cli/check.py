@@ -102,17 +102,14 @@ def _check_matrix_file(where, report, path) -> int:
             differ = same_matrix(report["M"], [list(row) for row in src.rows])
     if not problems:
         print(f"{where}: certificate verified against {path}: {report.get('verdict')}")
-        line = _model_line(report)
         if differ:  # the certificate holds for the file's M; the report says it was made for another text of M
             m = report.get("model")
             of = f" (the M of model {_clip(m.get('name'), 60)!r}, sha256 {m.get('sha256')})" if isinstance(m, dict) \
                 else ""
             print(f"  WARNING: the report's claim, its embedded M{of}, is NOT what was verified: that M is not (or not "
                   f"provably) the matrix of {path} ({differ}); verified: the certificate for the M of {path}")
-        elif line:
-            print(line)
-            print("  note: that this M is the model's is not checked here: give --model FILE.toml (it re-derives M "
-                  "with the derivation code)")
+        else:
+            _print_unchecked_model(report)
         for line in result.checked:
             print(f"  checked: {line}")
         return 0
@@ -151,14 +148,19 @@ def _check_embedded(where, report) -> int:
         print(f"{where}: certificate FAILS against the M embedded in the report: {'; '.join(result.problems)}")
         return 1
     print(f"{where}: certificate verified against the M embedded in the report: {report.get('verdict')}")
+    _print_unchecked_model(report)
+    for item in result.checked:
+        print(f"  checked: {item}")
+    return 0
+
+
+def _print_unchecked_model(report) -> None:
+    """The model a report names, and that its M being that model's is not checked without --model."""
     line = _model_line(report)
     if line:
         print(line)
         print("  note: that this M is the model's is not checked here: give --model FILE.toml (it re-derives M "
               "with the derivation code)")
-    for item in result.checked:
-        print(f"  checked: {item}")
-    return 0
 
 
 def _clip(text, width: int = 80) -> str:
