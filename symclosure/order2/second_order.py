@@ -680,13 +680,14 @@ def system_at(path, assignments) -> ConstraintSystem:
     from symclosure.model.modelfile import parse_assignments
 
     system = load_system(path)
-    values = parse_assignments(assignments)
+    values = parse_assignments(assignments, f"{path}: --at")
     if not values:
         return system
     unknown = sorted(set(values) - set(system.columns))
     if unknown:
-        raise InputError(f"--at: unknown variable {unknown[0]!r}; expected one of {', '.join(system.columns)}")
-    moved = system.moved([values.get(c, x) for c, x in zip(system.columns, system.at)])
+        raise InputError(f"{path}: --at: unknown variable {clip(unknown[0])}; expected one of "
+                         f"{', '.join(system.columns)}")
+    moved = system.moved([values.get(c, x) for c, x in zip(system.columns, system.at)], f"{path}: --at")
     from symclosure.order2.constraints import check_active
 
     check_active(moved, f"{path} --at")
@@ -702,13 +703,20 @@ def second_order_command(args) -> int:
     """
     import json
 
+    from symclosure.order2.constraints import positive_step
+
+    step = args.step
+    if step is not None:  # refused before any work, naming the file (the §V step applies with --heuristic only)
+        if not getattr(args, "heuristic", False):
+            raise InputError(f"{args.file}: --step is the step of the §V neighbour study: give it with --heuristic")
+        step = positive_step(step, f"{args.file}: --step")
     system = system_at(args.file, args.at)
     result = certify_second_order(system, order=args.order)
     heuristic = None
     if getattr(args, "heuristic", False) and not isinstance(result, Undecided):
         from symclosure.order2.neighbours import neighbour_study
 
-        heuristic = neighbour_study(system, step=args.step)
+        heuristic = neighbour_study(system, step=step)
     if args.json:
         out = result.to_json()
         if heuristic is not None:

@@ -228,15 +228,20 @@ def test_certify_a_system_with_a_bad_series_order(tmp_path):
     assert "integer order >= 2" in err
 
 
-@pytest.mark.parametrize("argv", [
-    pytest.param(["--at", "q=1"], marks=_owner("symclosure/order2/second_order.py (system_at)"), id="unknown --at"),
-    pytest.param(["--at", "u_x=foo"], marks=_owner("symclosure/order2/second_order.py (system_at)"), id="bad --at"),
-    pytest.param(["--heuristic", "--step", "foo"], marks=_owner("symclosure/order2/neighbours.py (neighbour_study)"),
-                 id="bad --step"),
-])
-def test_certify_a_system_with_bad_options(tmp_path, argv):
+@pytest.mark.parametrize("argv, needle", [
+    (["--at", "q=1"], "--at: unknown variable 'q'; expected one of u_x, x_1, x_2"),
+    (["--at", "u_x=foo"], "--at: u_x: unknown name 'foo'"),
+    (["--at", "u_x"], "--at 'u_x': expected name=value"),
+    (["--at", "q" * 100_000 + "=1"], "(100,000 characters)"),
+    (["--heuristic", "--step", "foo"], "--step: unknown name 'foo'"),
+    (["--heuristic", "--step=-1/10"], "--step: '-1/10'; expected a positive exact rational"),
+    (["--step", "1/10"], "--step is the step of the §V neighbour study: give it with --heuristic"),
+], ids=["unknown --at", "bad --at", "--at without =", "a 100 kB --at name", "bad --step", "negative --step",
+        "--step without --heuristic"])
+def test_certify_a_system_with_bad_options(tmp_path, argv, needle):
     f = _write(tmp_path, "s.toml", SYSTEM)
-    _assert_refusal(["certify", f, *argv], f)
+    err = _assert_refusal(["certify", f, *argv], f)
+    assert needle in err, err
 
 
 @pytest.mark.parametrize("argv", [
