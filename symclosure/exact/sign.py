@@ -8,28 +8,34 @@ neighbour configuration). The sign is *proved*:
 2. otherwise a ball (Arb, :func:`symclosure.exact.interval.enclose`) that excludes
    zero proves the sign; else the number is rewritten by :func:`tidy` (exact
    identities only) before the zero tests;
-3. a ball that contains zero is decided by an exact zero test: an algebraic
-   number is 0 exactly when its minimal polynomial is ``z``; any number is 0
-   when it cancels exactly (:func:`vanishes_identically`);
-4. a nonzero algebraic number is enclosed at doubling precision until its
-   ball excludes zero (this terminates).
+3. an algebraic number whose degree bound (read from its tree,
+   :func:`degree_bound`) is at most :data:`symclosure.limits.MAX_ALGEBRAIC_DEGREE`
+   is decided by a zero test that is exact and fast at every such degree:
 
-A transcendental number whose balls keep containing zero up to
-:data:`symclosure.exact.interval.MAX_PRECISION` bits and that does not cancel
-exactly raises :class:`SignUndecidable`: never a guess. ``sympy.simplify``
-(a heuristic rewrite) is never used, neither to claim a zero nor to tidy a value.
+   * a *cyclotomic* number (rationals, ``I``, trigonometric functions of
+     rational multiples of pi) is reduced modulo the cyclotomic polynomial
+     ``Phi_N`` (:func:`_cyclotomic_zero`): it is 0 exactly when the remainder is;
+   * any such number (roots ``A**(p/q)`` too) has a separation bound
+     ``|e| > 2^-k`` unless e = 0 (Liouville, from the norm of an algebraic
+     integer: :func:`_separation_bits`); an Arb ball at ``k + 64`` bits or more
+     then proves the sign, or proves e = 0 when it lies within ``2^-k`` of 0;
+     k is at most :data:`MAX_ZERO_TEST_BITS`;
 
-The minimal polynomial (step 3) is computed only when a degree bound read from
-the expression's tree is at most :data:`symclosure.limits.MAX_ALGEBRAIC_DEGREE`
-(``cos(2*pi/n)`` has degree up to n/2: a 59-digit n would never finish); above
-it, balls and exact cancellation still decide, else :class:`SignUndecidable`
-names the limit.
+4. any other number is 0 when it cancels exactly (:func:`vanishes_identically`),
+   else its sign needs a ball that excludes 0 up to
+   :data:`symclosure.exact.interval.MAX_PRECISION` bits.
+
+A number that none of these decides raises :class:`SignUndecidable`: never a
+guess. ``sympy.simplify`` (a heuristic rewrite) and ``sympy.minimal_polynomial``
+(unbounded time: degree 120 took 42 s) are never used.
 
 This module also holds THE exact tidying of symclosure, :func:`tidy`
 (value-preserving rewrites only), used by the models and by order 2.
 
 >>> sign("sqrt(2) - 1"), sign("sqrt(3)/2 - cos(pi/6)"), sign("1 - sqrt(2)")
 (1, 0, -1)
+>>> sign("cos(2*pi/61) - 2*cos(pi/61)**2 + 1")   # degree 60: reduced modulo Phi_244
+0
 >>> sign("sin(1/7)**2 + cos(1/7)**2 - 1")   # transcendental, 0 by exact cancellation
 0
 """
@@ -40,16 +46,20 @@ from fractions import Fraction
 from math import lcm
 
 import sympy
-from sympy.polys.polyerrors import NotAlgebraic, PolynomialError
+from flint import arb, fmpq, fmpq_poly, fmpz_poly
+from sympy.polys.polyerrors import PolynomialError
 
 from symclosure import limits
 from symclosure.errors import FloatInputError, SignUndecidable, UnsupportedEntryError
 from symclosure.exact import interval
 from symclosure.exact.parse import clip, exact_value
 
-__all__ = ["SignUndecidable", "degree_bound", "is_zero", "sign", "tidy", "vanishes_identically"]
+__all__ = ["MAX_ZERO_TEST_BITS", "SignUndecidable", "degree_bound", "is_zero", "sign", "tidy", "vanishes_identically"]
 
-_Z = sympy.Symbol("z")
+#: Largest separation exponent k (``|e| > 2^-k`` for a nonzero algebraic e) for which the sign oracle
+#: proves a zero from an Arb ball (at up to 2k + 64 bits); a larger k leaves the zero unproved.
+MAX_ZERO_TEST_BITS = 1 << 16
+
 _TRIG = (sympy.sin, sympy.cos, sympy.tan, sympy.cot)
 # Trigonometric arguments with an integer coefficient up to this are expanded by tidy
 # (cos(2*atan(1/3) + pi/2) = -3/5); larger multiples are left alone (no Chebyshev blow-up).
@@ -116,46 +126,290 @@ def _ball_sign(e, prec: int) -> int | None:
 
 
 def degree_bound(e) -> int | None:
-    """An upper bound on the algebraic degree of ``e`` read from its tree, or None (not provably algebraic).
+    """An upper bound on the degree of a field that holds ``e`` and its sub-expressions, or None (not provably algebraic).
 
-    Trigonometric functions of rational multiples of pi lie in a cyclotomic field
-    ``Q(zeta_N)`` (degree ``phi(N)``); each distinct root ``A**(p/q)`` at most
-    multiplies the degree by q.
+    Trigonometric functions of rational multiples of pi lie in a cyclotomic
+    field ``Q(zeta_N)`` (N = lcm(4q)) of degree ``phi(N)``, in its real subfield
+    (degree ``phi(N)/2``) when ``I`` does not occur: every sub-expression is then
+    real wherever e is defined and real (roots of positive numbers). Each
+    distinct root ``A**(p/q)`` at most multiplies the degree by q; or, the
+    smaller bound, ``sqrt(a/b)`` (a, b > 0) joins the cyclotomic field, as
+    ``sqrt(ab)/b`` lies in ``Q(zeta_4ab)`` (Gauss sums).
 
     >>> degree_bound(sympy.sqrt(2) + sympy.sqrt(3)), degree_bound(sympy.cos(2 * sympy.pi / 7)), degree_bound(sympy.sin(1))
-    (4, 12, None)
+    (4, 6, None)
+    >>> degree_bound(sympy.sqrt(2) * sympy.cos(sympy.pi / 61))   # sqrt(2) lies in Q(zeta_488)
+    120
     """
     trig = e.atoms(*_TRIG)
-    N = 1
+    real = not e.has(sympy.I)
+    N = 1 if real else 4  # i = zeta_4
     for f in trig:
         q = interval.pi_multiple(f.args[0])
         if q is None:
             return None
         N = lcm(N, 4 * q.denominator)
-        if N > limits.MAX_ALGEBRAIC_DEGREE ** 2:  # phi(N) >= sqrt(N / 2): far beyond any limit, no factoring
+        if N > limits.MAX_ALGEBRAIC_DEGREE ** 2:  # then phi(N) > 7,000: far beyond any limit, no factoring
             return N
-    bound = 1
+    roots = set()
     for node in sympy.preorder_traversal(e.xreplace({f: sympy.Dummy() for f in trig})):
         if node.is_Rational or node.is_Add or node.is_Mul or node is sympy.I or isinstance(node, sympy.Dummy):
             continue
         if node.is_Pow and node.exp.is_Integer:
             continue
         if node.is_Pow and node.exp.is_Rational:
-            bound *= int(node.exp.q)
+            roots.add(node)
             continue
         return None  # pi or E alone, exp, log, a non-integer power, ...
-    return (int(sympy.totient(N)) if N > 1 else 1) * bound
+
+    def bound(N, others):
+        d = int(sympy.totient(N)) if N > 1 else 1
+        d = d // 2 if real and N > 2 else d
+        for node in others:
+            d *= int(node.exp.q)
+        return d
+
+    best = bound(N, roots)
+    square = {r for r in roots if r.exp.q == 2 and r.base.is_Rational and r.base > 0}
+    M = lcm(N, *(4 * int(r.base.p) * int(r.base.q) for r in square)) if square else N
+    if square and M <= limits.MAX_ALGEBRAIC_DEGREE ** 2:
+        best = min(best, bound(M, roots - square))
+    return best
 
 
-def _is_algebraic_zero(e, where: str) -> bool | None:
-    """True / False when the minimal polynomial decides; None when e is not (provably, cheaply) algebraic."""
-    d = degree_bound(e)
-    if d is None or d > limits.MAX_ALGEBRAIC_DEGREE:
-        return None
+def _cyclotomic_zero(e, N: int) -> bool | None:
+    """Exact zero test in the cyclotomic field Q(zeta_N): True / False, or None when e is not in its scope.
+
+    The scope: rationals, ``I`` and sin, cos, tan, cot of rational multiples
+    of pi whose denominators divide N/2 (4 | N), combined by sums, products
+    and integer powers. ``z -> exp(2 pi i / N)`` is a field isomorphism
+    ``Q[z]/(Phi_N) -> Q(zeta_N)`` (Phi_N, the N-th cyclotomic polynomial, is
+    irreducible over Q), so e = 0 exactly when its image, reduced modulo Phi_N
+    (python-flint ``fmpq_poly``), is the zero polynomial. With ``u = pi a/b``
+    and ``k = a N/(2b)``: ``cos u = (z^k + z^-k)/2``, ``sin u = (z^k - z^-k)/(2i)``,
+    ``i = z^(N/4)``, ``tan = sin/cos``, ``cot = cos/sin``; a division inverts its
+    residue (extended gcd with Phi_N), and raises :class:`SignUndecidable`
+    when the divisor is exactly 0 (e is then undefined). Cost: a few products
+    of polynomials of degree < phi(N) per node of e.
+    """
+    phi = fmpq_poly(list(fmpz_poly.cyclotomic(N).coeffs()))
+    memo: dict = {}
+
+    def power_of_z(k: int):
+        return fmpq_poly([0] * (k % N) + [1]) % phi
+
+    def inverse(r):
+        if r.is_zero():
+            raise SignUndecidable(f"{clip(sympy.sstr(e))} divides by a number that is exactly 0 (undefined)")
+        g, s, _ = r.xgcd(phi)  # s r + t phi = g, a nonzero constant (phi irreducible, r != 0 mod phi)
+        return (s / g.coeffs()[0]) % phi
+
+    def image(x):  # raises _OutOfScope for a node outside Q(zeta_N)
+        if x in memo:
+            return memo[x]
+        if x.is_Rational:
+            r = fmpq_poly([fmpq(int(x.p), int(x.q))])
+        elif x is sympy.I:
+            r = power_of_z(N // 4)
+        elif x.is_Add:
+            r = fmpq_poly([0])
+            for a in x.args:
+                r = r + image(a)
+        elif x.is_Mul:
+            r = fmpq_poly([1])
+            for a in x.args:
+                r = (r * image(a)) % phi
+        elif x.is_Pow and x.exp.is_Integer:
+            n = int(x.exp)
+            b = image(x.base)
+            if n < 0:
+                b, n = inverse(b), -n
+            r, sq = fmpq_poly([1]), b
+            while n:  # square and multiply, reduced at every step
+                if n & 1:
+                    r = (r * sq) % phi
+                n >>= 1
+                if n:
+                    sq = (sq * sq) % phi
+        elif isinstance(x, _TRIG):
+            q = interval.pi_multiple(x.args[0])
+            if q is None or N % (2 * q.denominator):
+                raise _OutOfScope
+            k = q.numerator * (N // (2 * q.denominator))
+            c = (power_of_z(k) + power_of_z(-k)) / 2
+            s = ((power_of_z(-k) - power_of_z(k)) * power_of_z(N // 4) / 2) % phi  # (z^k - z^-k) / (2i)
+            r = {sympy.cos: c, sympy.sin: s, sympy.tan: s * inverse(c) % phi, sympy.cot: c * inverse(s) % phi}[x.func]
+        else:
+            raise _OutOfScope
+        memo[x] = r
+        return r
+
     try:
-        return sympy.minimal_polynomial(e, _Z) == _Z
-    except (NotAlgebraic, NotImplementedError, PolynomialError):
+        r = image(e)
+    except _OutOfScope:
         return None
+    return r.is_zero()
+
+class _OutOfScope(Exception):
+    """A node that the exact zero test at hand does not cover."""
+
+
+def _cyclotomic_order(e) -> int | None:
+    """N = lcm(4, 2b) over the angles ``pi a/b`` of e's trigonometric atoms; None when e has any other atom."""
+    N = 4
+    stack = [e]
+    while stack:
+        x = stack.pop()
+        if x.is_Rational or x is sympy.I:
+            continue
+        if x.is_Add or x.is_Mul or (x.is_Pow and x.exp.is_Integer):
+            stack.extend(x.args)
+            continue
+        q = interval.pi_multiple(x.args[0]) if isinstance(x, _TRIG) else None
+        if q is None:
+            return None
+        N = lcm(N, 2 * q.denominator)
+    return N
+
+
+class _Height:
+    """``e = A / d`` with A an algebraic integer whose conjugates all have modulus <= U, and 0 < d <= dbound.
+
+    ``U`` and ``dbound`` are Arb upper bounds; ``d`` is the exact integer when it is known (else None).
+    """
+
+    __slots__ = ("U", "d", "dbound")
+
+    def __init__(self, U, d, dbound=None):
+        self.U, self.d = arb(U).upper(), d
+        self.dbound = arb(d if dbound is None else dbound).upper()
+
+
+def _height(e, D: int, memo: dict) -> _Height:
+    """A height bound of the algebraic number e, in a field of degree <= D (:func:`_separation_bits`).
+
+    Every rule keeps ``d e`` an algebraic integer and bounds all its conjugates
+    (its images under the embeddings of the field):
+
+    * ``p/q``: ``(|p|, q)``; ``cos(pi a/b) = (z + 1/z)/2`` and
+      ``sin(pi a/b) = (z - 1/z)/(2i)`` with z a root of unity: ``(2, 2)``; ``I``: ``(1, 1)``;
+    * a sum over a common denominator (the lcm when the denominators are known), a product term by term;
+    * ``x^(1/q)`` for ``x = a/d``: ``(a d^(q-1))^(1/q) / d``, a root of ``t^q - a d^(q-1)``;
+    * ``1/x`` for ``x = a/d`` (``a != 0``): ``d (N(a)/a) / N(a)`` with the norm ``N(a)`` a nonzero
+      integer, ``|N(a)| <= U^D``, and ``N(a)/a`` (the product of the other conjugates) an algebraic
+      integer with conjugates <= ``U^(D-1)``; tan and cot are sin/cos and cos/sin.
+    """
+    if e in memo:
+        return memo[e]
+    if e.is_Rational:
+        h = _Height(abs(int(e.p)), int(e.q))
+    elif e is sympy.I:
+        h = _Height(1, 1)
+    elif e.is_Add:
+        parts = [_height(a, D, memo) for a in e.args]
+        if all(p.d is not None for p in parts):
+            d = lcm(*(p.d for p in parts))
+            h = _Height(sum((p.U * (d // p.d) for p in parts), arb(0)), d)
+        else:
+            dbound = arb(1)
+            for p in parts:
+                dbound *= p.dbound
+            h = _Height(sum((p.U * dbound / p.dbound for p in parts), arb(0)), None, dbound)
+    elif e.is_Mul:
+        U, d, dbound = arb(1), 1, arb(1)
+        for a in e.args:
+            p = _height(a, D, memo)
+            U, dbound = U * p.U, dbound * p.dbound
+            d = None if d is None or p.d is None else d * p.d
+        h = _Height(U, d, dbound)
+    elif e.is_Pow and e.exp.is_Rational:
+        x = _height(e.base, D, memo)
+        p, q = int(e.exp.p), int(e.exp.q)
+        if q > 1:
+            x = _Height((x.U * x.dbound ** (q - 1)).root(q), x.d, x.dbound)
+        if p < 0:
+            u = max(x.U, arb(1))
+            x, p = _Height(x.dbound * u ** (D - 1), None, u**D), -p
+        h = _Height(x.U**p, None if x.d is None else x.d**p, x.dbound**p)
+    elif isinstance(e, (sympy.cos, sympy.sin)) and interval.pi_multiple(e.args[0]) is not None:
+        h = _Height(2, 2)
+    elif isinstance(e, (sympy.tan, sympy.cot)) and interval.pi_multiple(e.args[0]) is not None:
+        s, c = sympy.sin(e.args[0], evaluate=False), sympy.cos(e.args[0], evaluate=False)
+        h = _height(sympy.Mul(s, sympy.Pow(c, -1, evaluate=False), evaluate=False), D, memo)
+    else:
+        raise _OutOfScope
+    memo[e] = h
+    return h
+
+
+def _separation_bits(e, D: int) -> int | None:
+    """k such that the algebraic number e, if nonzero, has ``|e| > 2^-k``; None when e is not covered.
+
+    Liouville's bound: with ``e = A/d`` (:func:`_height`), ``A != 0`` an algebraic
+    integer of a field of degree ``<= D`` whose conjugates have modulus ``<= U``
+    (``U >= 1``), the norm of A is a nonzero integer, so
+    ``1 <= |A| U^(D-1)`` and ``|e| >= 1 / (d U^(D-1))``.
+    """
+    with interval.working_precision(64):
+        try:
+            h = _height(e, D, {})
+        except _OutOfScope:
+            return None
+        u = max(h.U, arb(1))
+        k = (h.dbound.log() + (D - 1) * u.log()) / arb(2).log()
+        if not k.is_finite():  # pragma: no cover - the bounds are finite by construction
+            return None
+        return int(k.upper().ceil().unique_fmpz()) + 1
+
+
+def _algebraic_sign(e) -> tuple[int | None, str]:
+    """The proved sign of an algebraic number of degree <= MAX_ALGEBRAIC_DEGREE, or (None, why not).
+
+    A cyclotomic number (:func:`_cyclotomic_zero`) is proved 0 or nonzero
+    exactly. Any covered number (roots too) is then enclosed by Arb balls up to
+    ``2 k + 64`` bits (k from :func:`_separation_bits`, at most
+    :data:`MAX_ZERO_TEST_BITS`): a ball excluding 0 proves the sign, a finite
+    ball within ``2^-k`` of 0 proves e = 0. A finite ball also proves e
+    defined: Arb returns an indeterminate (non-finite) ball for a division by
+    a ball containing 0 and for a root of a ball reaching 0 or below.
+    """
+    d = degree_bound(e)
+    if d is None:
+        return None, "transcendental"
+    if d > limits.MAX_ALGEBRAIC_DEGREE:
+        return None, f"algebraic of degree up to {d:,}, over symclosure.limits.MAX_ALGEBRAIC_DEGREE = " \
+                     f"{limits.MAX_ALGEBRAIC_DEGREE}"
+    N = _cyclotomic_order(e)
+    nonzero = N is not None and not _cyclotomic_zero(e, N)
+    if N is not None and not nonzero:
+        return 0, ""
+    k = _separation_bits(e, d)
+    why = "nonzero" if nonzero else "algebraic, outside the forms the zero test covers"
+    if k is not None and k > MAX_ZERO_TEST_BITS:
+        why, k = (f"{why}; its separation bound 2^-{k:,} is beyond symclosure.exact.sign.MAX_ZERO_TEST_BITS = "
+                  f"{MAX_ZERO_TEST_BITS:,}"), None
+    top = max(interval.MAX_PRECISION, MAX_ZERO_TEST_BITS if nonzero else 0, 0 if k is None else 2 * k + 64)
+    prec = interval.START_PRECISION if k is None else max(interval.START_PRECISION, k + 64)
+    finite = False
+    while prec <= top:
+        try:
+            b = interval.enclose(e, prec)
+        except (UnsupportedEntryError, ValueError, ZeroDivisionError):
+            return None, "its ball cannot be computed"
+        if b.is_finite():
+            finite = True
+            if b > 0:
+                return 1, ""
+            if b < 0:
+                return -1, ""
+            if k is not None and not nonzero:
+                with interval.working_precision(prec):
+                    if b.abs_upper() < arb(2) ** (-k):
+                        return 0, ""
+        prec *= 2
+    if not finite:
+        why = f"{why}; no ball of it is finite up to {top:,} bits (a division by, or a root of, a number near 0)"
+    return None, why
 
 
 def _polynomial_form(e, atoms: dict, relations: list) -> sympy.Expr:
@@ -261,22 +515,15 @@ def sign(x, where: str = "") -> int:
     e = tidy(e)  # value-preserving rewrites: cos(2*atan(1/3)) becomes 4/5
     if e.is_Rational:
         return int(e.p > 0) - int(e.p < 0)
-    zero = _is_algebraic_zero(e, where)
-    if zero is None:  # transcendental (or beyond the degree limit): only an exact cancellation proves zero
-        if vanishes_identically(e):
-            return 0
-    elif zero:
+    s, why = _algebraic_sign(e)
+    if s is not None:
+        return s
+    if vanishes_identically(e):  # transcendental, or not decided above: only an exact cancellation proves 0
         return 0
     for prec in interval.precisions():
         s = _ball_sign(e, prec)
         if s is not None:
             return s
-    if zero is False:  # pragma: no cover - a nonzero algebraic number is separated from 0 long before
-        raise SignUndecidable(f"{where or clip(e)}: nonzero, but its sign needs more than {interval.MAX_PRECISION} bits")
-    d = degree_bound(e)
-    why = ("transcendental" if d is None else
-           f"algebraic of degree up to {d:,}, over symclosure.limits.MAX_ALGEBRAIC_DEGREE = "
-           f"{limits.MAX_ALGEBRAIC_DEGREE}")
     raise SignUndecidable(
         f"{where or 'value'}: {clip(sympy.sstr(e))} is within 2^-{interval.MAX_PRECISION} of 0 and cannot be shown "
         f"to be 0 ({why}); give the configuration where the functions take algebraic values"
