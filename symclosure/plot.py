@@ -674,9 +674,10 @@ def grasp_scene(model, assignments=None):
 def _is_system_file(path) -> bool:
     """A constraint-system file (else a hand model file).
 
-    Note: this duplicates ``symclosure.cli._is_constraint_system`` (same purpose,
-    slightly different test: the keys ``planar_body`` / ``constraint`` here,
-    ``system`` there); one of them should go when the CLI settles.
+    Any of the tables ``[system]``, ``[planar_body]``, ``[[constraint]]`` makes it a
+    constraint-system file, so that a system file missing one of them is refused by
+    the system loader (naming what is missing), not read as a hand model. Note: this
+    duplicates ``symclosure.cli.certify.is_constraint_system`` (which tests ``system``).
     """
     import tomllib
 
@@ -684,36 +685,53 @@ def _is_system_file(path) -> bool:
         data = tomllib.loads(read_text(path, "a TOML file"))
     except (InputError, tomllib.TOMLDecodeError):
         return True  # let the system loader report the problem (an InputError naming the file)
-    return "planar_body" in data or "constraint" in data
+    return "system" in data or "planar_body" in data or "constraint" in data
+
+
+def _naming(path, call, *args):
+    """``call(*args)``, its :class:`~symclosure.errors.InputError` naming ``path`` (configuration errors do not)."""
+    try:
+        return call(*args)
+    except InputError as exc:
+        if str(exc).startswith(str(path)):
+            raise
+        raise type(exc)(f"{path}: {exc}") from None
 
 
 def plot_command(args) -> int:
-    """Run ``symclosure plot``; prints the files written."""
+    """Run ``symclosure plot``; prints the files written.
+
+    Bad options are refused before any work, in one line naming the file (``--step``
+    must be a positive exact rational, ``--at`` names a variable or coordinate of the file).
+    """
+    from symclosure.order2.constraints import positive_step
+
+    step = positive_step(args.step, f"{args.file}: --step")
     if _is_system_file(args.file):
         from symclosure.order2.second_order import system_at
 
         system = system_at(args.file, args.at)
-        paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=args.step)
+        paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=step)
     else:  # a hand model file: M at the configuration (no constraint functions, so no neighbours)
         from symclosure.core.certificate import Undecided
         from symclosure.core.dispatch import certify
         from symclosure.model.modelfile import load, parse_assignments
 
         model = load(args.file)
-        assignments = parse_assignments(args.at)
-        scene = grasp_scene(model, assignments)
+        assignments = parse_assignments(args.at, f"{args.file}: --at")
+        scene = _naming(args.file, grasp_scene, model, assignments)  # proves the --at values first
         gm = model.matrix
         geometric = bool(model.grasp.pairings) and not model.grasp.contacts  # its constraint functions exist
         if geometric and gm.g <= 3:
             from symclosure.order2.from_model import system_from_model
 
             system = system_from_model(model, assignments)
-            paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=args.step, scene=scene,
+            paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=step, scene=scene,
                                 w0_meaning=MODEL_W0)
             for p in paths:
                 print(f"wrote {p}")
             return 0
-        M = gm.at(model.configuration_with(assignments))
+        M = _naming(args.file, gm.at, model.configuration_with(assignments))
         first = certify(M, columns=list(gm.columns), rows=list(gm.rows))
         exact = first
         if geometric and not isinstance(first, Undecided) and first.verdict.value == "undetermined":

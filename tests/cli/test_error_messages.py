@@ -244,13 +244,29 @@ def test_certify_a_system_with_bad_options(tmp_path, argv, needle):
     assert needle in err, err
 
 
-@pytest.mark.parametrize("argv", [
-    pytest.param(["--at", "zz=1"], marks=_owner("symclosure/plot.py"), id="unknown --at"),
-    pytest.param(["--step", "foo"], marks=_owner("symclosure/plot.py"), id="bad --step"),
-])
-def test_plot_a_system_with_bad_options(tmp_path, argv):
+@pytest.mark.parametrize("argv, needle", [
+    (["--at", "zz=1"], "--at: unknown variable 'zz'"),
+    (["--at", "zz"], "--at 'zz': expected name=value"),
+    (["--step", "foo"], "--step: unknown name 'foo'"),
+    (["--step", "0"], "--step: '0'; expected a positive exact rational"),
+], ids=["unknown --at", "--at without =", "bad --step", "zero --step"])
+def test_plot_a_system_with_bad_options(tmp_path, argv, needle):
     f = _write(tmp_path, "s.toml", SYSTEM)
-    _assert_refusal(["plot", f, "-o", tmp_path / "o.png", *argv], f)
+    err = _assert_refusal(["plot", f, "-o", tmp_path / "o.png", *argv], f)
+    assert needle in err, err
+    assert not (tmp_path / "o.png").exists()
+
+
+@pytest.mark.parametrize("content, needle", [
+    ('[system]\nvariables = ["x"]\n[at]\nx = 0\n', "expected one or more [[constraint]] tables"),
+    ('[system]\n[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "system: missing key 'variables'"),
+    ('[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "system: expected a table"),
+], ids=["no [[constraint]]", "no variables", "no [system]"])
+def test_plot_a_constraint_system_missing_a_table(tmp_path, content, needle):
+    """A system file missing a table is refused as a system file, not read as a hand model."""
+    f = _write(tmp_path, "s.toml", content)
+    err = _assert_refusal(["plot", f, "-o", tmp_path / "o.png"], f)
+    assert needle in err and "model" not in err, err
 
 
 # -- hand models: certify, show, forces, derive, plot MODEL.toml -----------------------------------
