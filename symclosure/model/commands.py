@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import sympy
 
 from symclosure.errors import InputError
+from symclosure.exact.parse import clip
 from symclosure.model.modelfile import Model, load, parse_assignments
 
 __all__ = [
@@ -41,7 +42,13 @@ def is_model_file(path: str) -> bool:
 
 
 def _configuration(model: Model, at) -> dict:
-    return model.configuration_with(parse_assignments(at, "--at"))
+    """The model's configuration updated by the ``--at`` strings (errors name the file)."""
+    return model.configuration_with(parse_assignments(at, f"{model.path}: --at" if model.path else "--at"))
+
+
+def _naming(path, exc: InputError) -> InputError:
+    """``exc`` with its message naming ``path`` (the configuration errors of :mod:`symclosure.model` do not)."""
+    return exc if str(exc).startswith(str(path)) else type(exc)(f"{path}: {exc}")
 
 
 def load_grasp_matrix(path: str, at: list[str]) -> tuple[sympy.Matrix, list[str], list[str]]:
@@ -59,12 +66,8 @@ def load_grasp_matrix(path: str, at: list[str]) -> tuple[sympy.Matrix, list[str]
     gm = model.matrix
     try:
         M = gm.at(_configuration(model, at))
-    except Exception as exc:  # name the file in configuration errors
-        from symclosure.errors import InputError
-
-        if isinstance(exc, InputError) and not str(exc).startswith(str(path)):
-            raise type(exc)(f"{path}: {exc}") from None
-        raise
+    except InputError as exc:  # name the file in configuration errors
+        raise _naming(path, exc) from None
     return M, list(gm.columns), list(gm.rows)
 
 
@@ -131,12 +134,18 @@ def show_command(args) -> int:
         out.append(_block("locked actuators (equalities, as opposite rows)", gm.L))
     out.append(_block("palm rows n_p (eq. 35)", gm.palm))
     out.append(_block("M (eq. 34)", gm.matrix, list(gm.columns)))
+    if args.symbolic and args.at:
+        raise InputError(f"{args.file}: --at gives a configuration, --symbolic prints no matrix at one: "
+                         "give one of them")
     if not args.symbolic:
         conf = _configuration(model, args.at)
         if conf:
-            M = gm.at(conf)
+            try:
+                M = gm.at(conf)
+                cranks = model.solved_cranks(parse_assignments(args.at, f"{args.file}: --at"))
+            except InputError as exc:  # name the file in configuration errors
+                raise _naming(args.file, exc) from None
             given = ", ".join(f"{k}={v}" for k, v in conf.items())
-            cranks = model.solved_cranks(parse_assignments(args.at, "--at"))
             if cranks:
                 out.append("crank angles solved from the joints (loop closure, exact):\n" + "\n".join(
                     f"  {k}: {_angle_text(v)}" for k, v in cranks.items()))
@@ -279,6 +288,28 @@ def _solved(model: Model, assignments: dict) -> dict:
     return {k: (v.expr if isinstance(v, SolvedAngle) else v) for k, v in cranks.items()}
 
 
+def _read_given(model: Model, assignments: dict) -> None:
+    """Read every ``--at`` value as ``show`` and ``certify`` read it, whether a driven finger uses it or not.
+
+    An angle coordinate takes an angle with a unit (``30 deg``, ``pi/6``, ``tan_half:1/3``),
+    any other an exact real number; errors name the file and the option.
+    """
+    from symclosure.model.hand import _refuse_bare_angle
+    from symclosure.model.quantities import Angle, angle, exact_expr
+
+    gm = model.matrix
+    angles = {str(s) for s in gm.angles}
+    for name, value in assignments.items():
+        where = f"{model.path}: --at {name}"
+        if name in angles:
+            _refuse_bare_angle(value, where)
+            v = angle(value, where)
+        else:
+            v = exact_expr(value, where)
+        if not isinstance(v, Angle) and (v.free_symbols or not v.is_real):
+            raise InputError(f"{where} = {clip(value)}: expected a real number")
+
+
 def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> list[FingerForces]:
     r"""Exact contact forces :math:`f = J^{-T}T^{-T}t` of every finger of a model file with a finger drive.
 
@@ -325,6 +356,7 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
     for name in assignments:
         if name not in known:
             raise InputError(f"{path}: --at {name}: unknown coordinate; expected one of {', '.join(sorted(known))}")
+    _read_given(model, assignments)
     conf = model.configuration_with(assignments)
     if model.grasp.pairings:  # contacts given by geometry: proved to touch here (gap 0), or refused naming one
         try:

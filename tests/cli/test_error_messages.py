@@ -312,25 +312,37 @@ def test_a_missing_model_file(tmp_path, command):
     _assert_refusal(COMMANDS[command](f, tmp_path), f)
 
 
-_MODELFILE = "symclosure/model/modelfile.py (parse_assignments)"
-_COMMANDS = "symclosure/model/commands.py"
+# parse_assignments names what its caller passes as ``where``: these two callers pass "--at", not "FILE: --at"
+_CERTIFY = "symclosure/cli/certify.py (load_model: parse_assignments(at, f'{path}: --at'))"
+_DERIVE = "symclosure/latex/document.py (derive_command: parse_assignments(args.at, f'{args.model}: --at'))"
 
 
 @pytest.mark.parametrize("command, at", [
     ("certify", "q=1"), ("certify", "x_1=foo"),
-    pytest.param("certify", "x_1", marks=_owner(_MODELFILE)),
-    pytest.param("show", "q=1", marks=_owner(_COMMANDS)),
-    pytest.param("show", "x_1=foo", marks=_owner(_COMMANDS)),
-    pytest.param("show", "x_1", marks=_owner(_MODELFILE)),
-    ("forces", "q=1"),
-    pytest.param("forces", "x_1=foo", marks=_owner(_COMMANDS + " (forces exits 0 on a bad --at value)")),
-    ("forces", "x_1"),
+    pytest.param("certify", "x_1", marks=_owner(_CERTIFY)),
+    ("show", "q=1"), ("show", "x_1=foo"), ("show", "x_1"), ("show", "x_1=1,x_1=2"),
+    ("forces", "q=1"), ("forces", "x_1=foo"), ("forces", "x_1"), ("forces", "x_1=I"), ("forces", "psi_z=30"),
     ("derive", "q=1"), ("derive", "x_1=foo"),
-    pytest.param("derive", "x_1", marks=_owner(_MODELFILE)),
+    pytest.param("derive", "x_1", marks=_owner(_DERIVE)),
+    ("plot", "q=1"), ("plot", "x_1=foo"), ("plot", "x_1"),
 ])
 def test_a_bad_configuration_of_a_model(tmp_path, command, at):
     f = _write(tmp_path, "h.toml", MODEL)
     _assert_refusal([*COMMANDS[command](f, tmp_path), "--at", at], f)
+
+
+def test_forces_reads_every_at_value_even_one_no_driven_finger_uses(tmp_path):
+    """fig2b.toml has no finger drive: a bad --at value used to be ignored (exit 0)."""
+    f = _write(tmp_path, "h.toml", MODEL)
+    assert "--at x_1: unknown name 'foo'" in _assert_refusal(["forces", f, "--at", "x_1=foo"], f)
+    assert "--at psi_z = 30: an angle needs a unit" in _assert_refusal(["forces", f, "--at", "psi_z=30"], f)
+    status, out, err = _run(["forces", f, "--at", "x_1=1/2, psi_z=0"])
+    assert (status, err) == (0, "") and "no underactuated drive" in out
+
+
+def test_show_symbolic_with_a_configuration(tmp_path):
+    f = _write(tmp_path, "h.toml", MODEL)
+    assert "--symbolic" in _assert_refusal(["show", f, "--symbolic", "--at", "x_1=1"], f)
 
 
 @pytest.mark.parametrize("argv", [
