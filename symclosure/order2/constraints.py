@@ -45,6 +45,7 @@ __all__ = [
     "exact_value",
     "positive_step",
     "system_from_text",
+    "taylor2",
     "tidy",
     "unique_names",
 ]
@@ -162,20 +163,44 @@ class ConstraintSystem:
         return tuple(tidy(phi.xreplace(p)) for phi in self.functions)
 
     def matrix(self, at=None) -> tuple[tuple, ...]:
-        """M: the gradients :math:`\\nabla \\varphi_i` at a configuration, exactly (eq. 33-34)."""
+        """M: the gradients :math:`\\nabla \\varphi_i` at a configuration, exactly (eq. 33-34).
+
+        From the exact 2-jets of :func:`taylor2`; a function whose jet is not defined
+        there is differentiated whole by sympy.
+        """
         p = self.point(at)
-        return tuple(
-            tuple(tidy(sympy.diff(phi, v).xreplace(p)) for v in self.variables) for phi in self.functions
-        )
+        rows = []
+        for phi, jet in zip(self.functions, self._jets(p)):
+            if jet is None:
+                rows.append(tuple(tidy(sympy.diff(phi, v).xreplace(p)) for v in self.variables))
+            else:
+                rows.append(tuple(tidy(jet[1].get(k, sympy.Integer(0))) for k in range(self.g)))
+        return tuple(rows)
 
     def hessian(self, i: int, at=None) -> sympy.ImmutableMatrix:
-        """:math:`\\nabla^2 \\varphi_i` at a configuration, exactly."""
+        """:math:`\\nabla^2 \\varphi_i` at a configuration, exactly (from the 2-jet, as :meth:`matrix`)."""
         p = self.point(at)
         phi = self.functions[i]
+        jet = self._jets(p)[i]
+        if jet is not None:
+            h = {k: tidy(x) for k, x in jet[2].items()}
+            zero = sympy.Integer(0)
+            return sympy.ImmutableMatrix(self.g, self.g, lambda a, b: h.get((a, b) if a <= b else (b, a), zero))
         grad = [sympy.diff(phi, v) for v in self.variables]
         return sympy.ImmutableMatrix(
             self.g, self.g, lambda a, b: tidy(sympy.diff(grad[a], self.variables[b]).xreplace(p))
         )
+
+    @cached_property
+    def _jet_cache(self) -> dict:
+        return {}
+
+    def _jets(self, p: dict) -> tuple:
+        """The 2-jet of every function at the point ``p`` (:func:`taylor2`; None where undefined), cached."""
+        key = tuple(p[v] for v in self.variables)
+        if key not in self._jet_cache:
+            self._jet_cache[key] = tuple(taylor2(phi, self.variables, key) for phi in self.functions)
+        return self._jet_cache[key]
 
     def texts(self) -> tuple[str, ...]:
         """The constraint functions as text that :func:`system_from_text` reads back."""
@@ -189,6 +214,192 @@ class ConstraintSystem:
             "constraints": [{"name": n, "phi": t} for n, t in zip(self.names, self.texts())],
             "at": [sympy.sstr(x) for x in self.at],
         }
+
+
+# -- exact second-order Taylor jets at a point (fast M and Hessians, eq. 33-34) ----------------------
+def taylor2(expr, variables, point):
+    r"""Value, gradient and Hessian of ``expr`` at ``point``, exactly, by forward propagation of 2-jets.
+
+    Each node of the expression tree gets its exact value :math:`f(w_0)`, gradient and
+    Hessian at :math:`w_0` (stored sparsely) from those of its arguments: sums add,
+    products follow Leibniz' rule, and a function :math:`F(u_1, \dots, u_m)` (``sin``,
+    ``u**r``, ``sqrt``, ``atan2`` ...) follows the chain rule
+    :math:`\nabla^2 F(u) = \sum_a F_a \nabla^2 u_a + \sum_{a,b} F_{ab} \nabla u_a \nabla u_b^T`,
+    its partial derivatives :math:`F_a, F_{ab}` taken by sympy on the *node alone* and
+    evaluated at the exact argument values. The numbers are the ones
+    :func:`sympy.diff` followed by substitution gives (same algebra, in another order);
+    nothing is approximated. Where a partial derivative is undefined at :math:`w_0`
+    (``sqrt`` of 0, a pole) or does not evaluate, the answer is None (the caller then
+    differentiates the whole expression as before).
+
+    Returns ``(value, gradient, hessian)``: ``gradient`` maps a variable index to its
+    entry, ``hessian`` an index pair ``(i, j)``, ``i <= j``, to its entry; entries not
+    listed are 0. None when the jet is not defined (see above).
+
+    >>> x, y = sympy.symbols("x y", real=True)
+    >>> v, g, h = taylor2(x * sympy.sqrt(1 + y**2) + sympy.sin(x * y), (x, y), (1, 0))
+    >>> v, sorted(g.items()), sorted(h.items())
+    (1, [(0, 1), (1, 1)], [((0, 1), 1), ((1, 1), 1)])
+    """
+    index = {v: k for k, v in enumerate(variables)}
+    values = {v: sympy.sympify(x) for v, x in zip(variables, point)}
+    memo: dict = {}
+    return _jet(sympy.sympify(expr), index, values, memo)
+
+
+def _num(x):
+    """An exact number kept small: rationals as they are, anything else expanded (value-preserving)."""
+    if x.is_Rational:
+        return x
+    return sympy.expand(x)
+
+
+_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+
+
+def _defined(x) -> bool:
+    return not (x.has(*_UNDEFINED) or x.has(sympy.Derivative, sympy.Subs, sympy.DiracDelta))
+
+
+def _jet(e, index, values, memo):
+    got = memo.get(e)
+    if got is not None:
+        return got
+    if e in index:
+        k = index[e]
+        out = (values[e], {k: sympy.Integer(1)}, {})
+    elif not (e.free_symbols & values.keys()):
+        out = (e, {}, {})
+    elif e.is_Add:
+        out = _jet(e.args[0], index, values, memo)
+        for a in e.args[1:]:
+            ja = _jet(a, index, values, memo)
+            if out is None or ja is None:
+                return None
+            out = _add(out, ja)
+    elif e.is_Mul:
+        out = _jet(e.args[0], index, values, memo)
+        for a in e.args[1:]:
+            ja = _jet(a, index, values, memo)
+            if out is None or ja is None:
+                return None
+            out = _mul(out, ja)
+    elif e.is_Pow and not (e.exp.free_symbols & values.keys()):
+        ju = _jet(e.base, index, values, memo)
+        if ju is None:
+            return None
+        u0, r = ju[0], e.exp
+        fs = (u0**r, r * u0 ** (r - 1), r * (r - 1) * u0 ** (r - 2))
+        if not all(_defined(f) for f in fs):
+            return None
+        out = _compose(tuple(_num(f) for f in fs), ju)
+    else:
+        out = _function(e, index, values, memo)
+    if out is not None:
+        memo[e] = out
+    return out
+
+
+def _add(a, b):
+    g = dict(a[1])
+    for k, x in b[1].items():
+        g[k] = _num(g[k] + x) if k in g else x
+    h = dict(a[2])
+    for k, x in b[2].items():
+        h[k] = _num(h[k] + x) if k in h else x
+    return _num(a[0] + b[0]), g, h
+
+
+def _outer(ga, gb, scale=1):
+    """The symmetrised outer product ga gb^T + gb ga^T (times ``scale``), upper triangle."""
+    out: dict = {}
+    for i, x in ga.items():
+        for j, y in gb.items():
+            key = (i, j) if i <= j else (j, i)
+            t = x * y * scale if i != j else 2 * x * y * scale
+            out[key] = out[key] + t if key in out else t
+    return out
+
+
+def _mul(a, b):
+    av, ag, ah = a
+    bv, bg, bh = b
+    g: dict = {}
+    for k, x in ag.items():
+        g[k] = x * bv
+    for k, x in bg.items():
+        g[k] = g[k] + av * x if k in g else av * x
+    h: dict = {}
+    for k, x in ah.items():
+        h[k] = x * bv
+    for k, x in bh.items():
+        h[k] = h[k] + av * x if k in h else av * x
+    if ag and bg:
+        for k, x in _outer(ag, bg).items():
+            h[k] = h[k] + x if k in h else x
+    return _num(av * bv), {k: _num(x) for k, x in g.items()}, {k: _num(x) for k, x in h.items()}
+
+
+def _compose(fs, ju):
+    """The jet of f(u) from f, f', f'' at u(w0) and the jet of u (chain rule)."""
+    f0, f1, f2 = fs
+    _, ug, uh = ju
+    g = {k: _num(f1 * x) for k, x in ug.items()}
+    h = {k: f1 * x for k, x in uh.items()}
+    if f2 != 0:
+        for k, x in _outer(ug, ug, f2 / 2).items():
+            h[k] = h[k] + x if k in h else x
+    return f0, g, {k: _num(x) for k, x in h.items()}
+
+
+_PARTIALS: dict = {}
+
+
+def _partials(func, n):
+    """Dummy arguments, F(x), its first and second partial derivatives (sympy, on the node alone; cached)."""
+    key = (func, n)
+    if key not in _PARTIALS:
+        xs = tuple(sympy.Dummy(f"x{a}", real=True) for a in range(n))
+        F = func(*xs)
+        d1 = tuple(sympy.diff(F, x) for x in xs)
+        d2 = tuple(tuple(sympy.diff(d1[a], xs[b]) for b in range(n)) for a in range(n))
+        _PARTIALS[key] = (xs, F, d1, d2)
+    return _PARTIALS[key]
+
+
+def _function(e, index, values, memo):
+    """The jet of F(u_1, ..., u_m) by the chain rule, or None (unknown or undefined derivative)."""
+    if not isinstance(e, sympy.Function) or not e.args:
+        return None
+    jets = [_jet(a, index, values, memo) for a in e.args]
+    if any(j is None for j in jets):
+        return None
+    try:
+        xs, F, d1, d2 = _partials(e.func, len(e.args))
+    except (TypeError, ValueError):  # a function sympy cannot build on plain arguments
+        return None
+    at = dict(zip(xs, (j[0] for j in jets)))
+    live = [a for a, j in enumerate(jets) if j[1] or j[2]]
+    f0 = F.xreplace(at)
+    f1 = {a: d1[a].xreplace(at) for a in live}
+    f2 = {(a, b): d2[a][b].xreplace(at) for a in live for b in live if a <= b}
+    if not all(_defined(x) for x in (f0, *f1.values(), *f2.values())):
+        return None
+    g: dict = {}
+    h: dict = {}
+    for a in live:
+        _, ga, ha = jets[a]
+        for k, x in ga.items():
+            g[k] = g[k] + f1[a] * x if k in g else f1[a] * x
+        for k, x in ha.items():
+            h[k] = h[k] + f1[a] * x if k in h else f1[a] * x
+        for b in live:
+            if b < a or f2[a, b] == 0:
+                continue
+            scale = f2[a, b] / 2 if a == b else f2[a, b]
+            for k, x in _outer(ga, jets[b][1], scale).items():
+                h[k] = h[k] + x if k in h else x
+    return _num(f0), {k: _num(x) for k, x in g.items()}, {k: _num(x) for k, x in h.items()}
 
 
 def _tidy_function(e) -> sympy.Expr:
