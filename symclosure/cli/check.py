@@ -47,6 +47,20 @@ def _read(reader, *args):
         raise InputError(str(exc)) from None
 
 
+_JSON_KINDS = ((bool, "a boolean"), (list, "an array"), (str, "a string"), (type(None), "null"))
+
+
+def _read_report(where):
+    """The report, read by the verifier's reader: a JSON object, else one exit-2 line naming the file."""
+    from symclosure.verify.inputs import read_json
+
+    report = _read(read_json, where, "a JSON report (from certify --json)")
+    if not isinstance(report, dict):
+        kind = next((name for t, name in _JSON_KINDS if isinstance(report, t)), "a number")
+        raise InputError(f"{where}: expected a JSON object (a report from certify --json), got {kind}")
+    return report
+
+
 def _kind(report) -> str:
     """'order 2' for a report about a constraint system, 'order 1' for one about a matrix, '' otherwise."""
     if isinstance(report, dict) and ("system" in report or "second_order" in report):
@@ -68,10 +82,8 @@ def run(args) -> int:
                          f"from it) or --system {args.matrix} for a constraint system")
     if args.system is not None:  # an order-2 report about a constraint system
         return check_system(args)
-    from symclosure.verify.inputs import read_json
-
     _log.info("read report %s (the verifier's reader)", where)
-    report = _read(read_json, where, "a JSON report (from certify --json)")
+    report = _read_report(where)
     if getattr(args, "model", None) is not None:
         return check_model(args, report)
     if _kind(report) == "order 2":
@@ -430,11 +442,11 @@ def check_system(args) -> int:
     and the output says that it is not the file's ``[at]``; with ``--at`` the
     report must be about exactly that configuration.
     """
-    from symclosure.verify.inputs import PlanarBodyFile, parse_assignments, read_json, read_system
+    from symclosure.verify.inputs import PlanarBodyFile, parse_assignments, read_system
     from symclosure.verify.order2 import check_second_order_report, system_functions
 
     where = args.certificate
-    report = _read(read_json, where, "a JSON report (from certify --json)")
+    report = _read_report(where)
     if _kind(report) == "order 1":
         raise InputError(f"{where}: a first-order report (about a matrix); --system expects an order-2 report "
                          "about a constraint system: give --matrix FILE instead")

@@ -151,7 +151,23 @@ REPORTS = {
     "empty": "",
     "nested 1000 deep": "[" * 1000 + "]" * 1000,
     "not UTF-8": b"\xff",
+    "a JSON array": "[1, 2]",
+    "a JSON string": '"x"',
+    "a JSON number": "1.5",
+    "JSON null": "null",
 }
+NOT_AN_OBJECT = {"a JSON array": "got an array", "a JSON string": "got a string", "a JSON number": "got a number",
+                 "JSON null": "got null"}
+
+
+@pytest.mark.parametrize("option", [None, "--matrix", "--system", "--model"])
+@pytest.mark.parametrize("case", sorted(NOT_AN_OBJECT))
+def test_check_a_report_that_is_no_json_object(tmp_path, reports, case, option):
+    f = _write(tmp_path, "r.json", REPORTS[case])
+    other = {None: None, "--matrix": reports / "ok.json", "--system": DERIVATIONS / "second_order" / "fig3b.toml",
+             "--model": DERIVATIONS / "fig2b.toml"}[option]
+    err = _assert_refusal(["check", f] + ([option, other] if option else []), f)
+    assert f"expected a JSON object (a report from certify --json), {NOT_AN_OBJECT[case]}" in err, err
 
 
 @pytest.mark.parametrize("option", ["--matrix", "--system"])
