@@ -155,8 +155,13 @@ def _generators(e, trig, roots, cyclotomic=True):
 def _degree(exprs):
     """A bound on the degree of the field the numbers generate: the smaller of two sound bounds,
     sqrt(m) inside the cyclotomic field of the angles (Q(zeta_4m)^+), or as a quadratic factor of its
-    own (the degree of a compositum is at most the product): sqrt(3599) alone has degree 2, not 3480."""
-    return min(_degree_with(exprs, True), _degree_with(exprs, False))
+    own (the degree of a compositum is at most the product): sqrt(3599) alone has degree 2, not 3480.
+    When the first exceeds MAX_PI_DENOMINATOR (a sqrt of a large m), the second alone is the bound."""
+    try:
+        cyclotomic = _degree_with(exprs, True)
+    except _NotAlgebraic:
+        return _degree_with(exprs, False)
+    return min(cyclotomic, _degree_with(exprs, False))
 
 
 def _degree_with(exprs, cyclotomic):
@@ -175,29 +180,45 @@ def _degree_with(exprs, cyclotomic):
     return d
 
 
+#: Most bits of a denominator bound N in _hb; beyond it (zero bits > 4 LIMIT_BITS) no zero is provable at
+#: LIMIT_BITS bits anyway, so the bound is abandoned before its integers grow without limit (x**-10000 nested).
+_HEIGHT_BITS = 4 * LIMIT_BITS
+
+
+def _capped(n: int) -> int:
+    if n.bit_length() > _HEIGHT_BITS:
+        raise _NotAlgebraic(f"a height bound beyond {_HEIGHT_BITS} bits")
+    return n
+
+
 def _hb(e, D):
     """(U, N): e = A/N', A algebraic integer with conjugates <= U, 0 < N' <= N. U an arb upper bound."""
     if isinstance(e, sympy.Rational):
         return arb(abs(int(e.p))), int(e.q)
     if isinstance(e, sympy.Add):
         parts = [_hb(a, D) for a in e.args]
-        N = math.prod(n for _u, n in parts)
+        N = _capped(math.prod(n for _u, n in parts))
         return arb(sum((u * (N // n) for u, n in parts), arb(0)).upper()), N
     if isinstance(e, sympy.Mul):
         U, N = arb(1), 1
         for a in e.args:
             u, n = _hb(a, D)
-            U, N = arb((U * u).upper()), N * n
+            U, N = arb((U * u).upper()), _capped(N * n)
         return U, N
     if isinstance(e, sympy.Pow):
         u, n = _hb(e.args[0], D)
         ex = e.args[1]
         q, p = int(ex.q), int(ex.p)
         if q != 1:
-            u = arb((u * n ** (q - 1)).root(q).upper())
+            u = arb((u * arb(n) ** (q - 1)).root(q).upper())
         if p < 0:
             uu = u if u > 1 else arb(1)
-            u, n, p = arb((n * uu ** (D - 1)).upper()), int((uu**D).upper().ceil().unique_fmpz()), -p
+            big = (uu**D).upper()
+            if not big < arb(2) ** _HEIGHT_BITS:
+                raise _NotAlgebraic(f"a height bound beyond {_HEIGHT_BITS} bits")
+            u, n, p = arb((n * uu ** (D - 1)).upper()), int(big.ceil().unique_fmpz()), -p
+        if (n.bit_length() - 1) * p > _HEIGHT_BITS:
+            raise _NotAlgebraic(f"a height bound beyond {_HEIGHT_BITS} bits")
         return arb((u**p).upper()), n**p
     if e.func in (sympy.sin, sympy.cos):
         return arb(2), 2

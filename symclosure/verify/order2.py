@@ -3,12 +3,14 @@
 It shares no code with the solver (nor with :mod:`symclosure.exact.sign`).
 From the report alone (the constraint functions are written into it as text)
 it re-derives, with sympy, the gradients M and the Hessians at :math:`w_0`,
-and re-proves every claim with its own exact sign test: a zero is proved by
-the minimal polynomial of an algebraic number (``z``) or by exact
-cancellation (:func:`_cancels`: polynomial arithmetic over the
+and re-proves every claim with its own exact sign test: a zero is proved,
+for an algebraic number, by the separation bound of the verifier's oracle
+(:mod:`symclosure.verify.irrational`: a finite Arb ball closer to 0 than any
+nonzero number of its degree and height can be, :func:`_separated`), or by
+exact cancellation (:func:`_cancels`: polynomial arithmetic over the
 non-polynomial sub-expressions and their true relations, never
-``sympy.simplify``); a sign by mpmath interval arithmetic at increasing
-precision. Claims:
+``sympy.simplify`` nor ``sympy.minimal_polynomial``); a sign by Arb balls or
+mpmath interval arithmetic at increasing precision. Claims:
 
 * every :math:`\\varphi_i(w_0) = 0`;
 * the first-order part, by the core's independent checkers
@@ -46,17 +48,20 @@ FILE.toml`` (:mod:`symclosure.cli.check`).
 
 from __future__ import annotations
 
+import math
 from contextlib import contextmanager
 from dataclasses import dataclass
 
 import mpmath
 import sympy
-from sympy.polys.polyerrors import NotAlgebraic, PolynomialError
+from sympy.polys.polyerrors import PolynomialError
 
-from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, degree_bound, parse
+from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, parse
+from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
+from symclosure.verify.irrational import LIMIT_BITS, _Oracle
 
-__all__ = ["MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report", "system_functions"]
+__all__ = ["MAX_EXPANSION_TERMS", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report", "system_functions"]
 
 
 @dataclass(frozen=True)
@@ -82,12 +87,54 @@ MAX_TAYLOR_ORDER = 32
 MAX_TEXT_CHARS = 100_000
 
 _REPORT_KEYS = {"verdict", "order", "reason", "system", "matrix", "first_order", "second_order", "notes",
-                "heuristic"}
+                "heuristic", "model"}
 _SYSTEM_KEYS = {"name", "variables", "constraints", "at"}
 _SECOND_KEYS = {"weights", "weights_unique", "basis", "form", "reduced_form", "minors", "minor_signs", "inertia",
                 "escape"}
 _ESCAPE_KEYS = {"direction", "acceleration", "leading"}
 _LEADING_KEYS = {"order", "coefficient", "identically_zero"}
+
+
+#: Most terms that the checker lets ``sympy.expand`` make of one expression (estimated from its tree
+#: before expanding: ``(a + b)**n`` makes n + 1). A larger expression is checked unexpanded: its zero
+#: tests use the separation bound or intervals, and exact cancellation (:func:`_cancels`) is not tried.
+MAX_EXPANSION_TERMS = 500
+
+
+class _TooBig(Exception):
+    pass
+
+
+def _terms(e) -> int:
+    """An upper bound on the number of terms of ``sympy.expand(e)``; _TooBig beyond MAX_EXPANSION_TERMS."""
+    if e.is_Add:
+        n = sum(_terms(a) for a in e.args)
+    elif e.is_Mul:
+        n = 1
+        for a in e.args:
+            n *= _terms(a)
+            if n > MAX_EXPANSION_TERMS:
+                break
+    elif e.is_Pow and e.exp.is_Integer:
+        k, p = _terms(e.base), abs(int(e.exp))
+        n = 1 if k == 1 else math.comb(p + k - 1, k - 1) if p <= MAX_EXPANSION_TERMS else MAX_EXPANSION_TERMS + 1
+    else:
+        for a in e.args:  # expand works inside functions and roots too
+            _terms(a)
+        n = 1
+    if n > MAX_EXPANSION_TERMS:
+        raise _TooBig
+    return n
+
+
+def _expand(e):
+    """``sympy.expand(e)``, or e itself when its expansion would pass MAX_EXPANSION_TERMS (the same value)."""
+    e = sympy.sympify(e)
+    try:
+        _terms(e)
+    except _TooBig:
+        return e
+    return sympy.expand(e)
 
 
 def _parse(text, names: dict, what: str) -> sympy.Expr:
@@ -175,6 +222,10 @@ def _cancels(e) -> bool:
     e = sympy.sympify(e)
     if e == 0:
         return True
+    try:
+        _terms(e)
+    except _TooBig:  # its expansion would pass MAX_EXPANSION_TERMS: not proved
+        return False
     table: dict = {}
     order: list = []
     rels: list = []
@@ -203,7 +254,12 @@ def _cancels(e) -> bool:
                     rels.append(y**2 + table[other] ** 2 - 1)
         return table[x]
 
-    num = sympy.expand(sympy.numer(sympy.together(walk(e))))
+    num = sympy.numer(sympy.together(walk(e)))
+    try:
+        _terms(num)  # together multiplies the denominators out: bound the numerator again
+    except _TooBig:
+        return False
+    num = sympy.expand(num)
     if num == 0:
         return True
     if not rels:
@@ -289,22 +345,38 @@ def _fail_positive(x, at, what, which):
         raise _Fail(f"{what}: {which} is negative at w0")
 
 
+def _separated(e) -> tuple[int | None, int | None]:
+    """(sign, D): the sign of e (+1, -1 or 0) proved by the verifier's separation-bound oracle, or None.
+
+    D is the degree bound of the field of e's atoms (:mod:`symclosure.verify.irrational`, None when e is
+    not evidently algebraic). For D <= MAX_ALGEBRAIC_DEGREE the oracle writes e = A/N with A an
+    algebraic integer whose conjugates are <= U, so a nonzero e has ``|e| >= 1/(N U^(D-1))`` (the norm of
+    A is a nonzero integer): a finite Arb ball narrower than that around 0 proves e = 0 (a finite ball
+    also proves every division and root in e defined); a ball excluding 0 proves the sign. Both are
+    tried at precisions doubling up to ``irrational.LIMIT_BITS``.
+    """
+    D = _Oracle._field_degree([e])
+    if D is None or D > MAX_ALGEBRAIC_DEGREE:
+        return None, D
+    return _Oracle([]).sign(e), D
+
+
 def _sign(e, what: str) -> int:
-    """The exact sign of a number already proved defined (:func:`_defined`)."""
+    """The exact sign of a number already proved defined (:func:`_defined`).
+
+    An algebraic number of degree <= MAX_ALGEBRAIC_DEGREE by the separation bound (:func:`_separated`);
+    else a zero only by exact cancellation (:func:`_cancels`, for a number that is not evidently
+    algebraic) and a sign by intervals that exclude 0; anything else is refused ("could not be proved").
+    """
     e = sympy.sympify(e)
     if e.free_symbols:
         raise _Fail(f"{what}: {_show(e)} is not a number")
     if e.is_Rational:
         return 1 if e > 0 else (-1 if e < 0 else 0)
-    degree = degree_bound(e)
-    algebraic = degree is not None
-    if algebraic and degree <= MAX_ALGEBRAIC_DEGREE:
-        try:
-            if sympy.minimal_polynomial(e, sympy.Symbol("z")) == sympy.Symbol("z"):
-                return 0
-        except (NotAlgebraic, NotImplementedError, PolynomialError):
-            algebraic = False
-    if not algebraic and _cancels(e):
+    s, degree = _separated(e)
+    if s is not None:
+        return s
+    if degree is None and _cancels(e):  # transcendental: only an exact cancellation proves 0
         return 0
     try:
         return _strict(e, what)
@@ -312,7 +384,8 @@ def _sign(e, what: str) -> int:
         pass
     why = (f" (degree up to {degree}, beyond MAX_ALGEBRAIC_DEGREE = {MAX_ALGEBRAIC_DEGREE})"
            if degree is not None and degree > MAX_ALGEBRAIC_DEGREE
-           else "" if algebraic else " (transcendental, not shown to be 0)")
+           else f" (algebraic of degree up to {degree}, within 2^-{LIMIT_BITS} of 0 but not proved 0)"
+           if degree is not None else " (transcendental, not shown to be 0)")
     raise _Fail(f"{what}: the sign of {_show(e)} could not be proved{why}")
 
 
@@ -332,7 +405,7 @@ def _rank(rows, what: str) -> int:
         A[r], A[piv] = A[piv], A[r]
         for i in range(r + 1, len(A)):
             f = A[i][c] / A[r][c]  # the pivot is proved nonzero
-            A[i] = [sympy.expand(a - f * b) for a, b in zip(A[i], A[r])]
+            A[i] = [_expand(a - f * b) for a, b in zip(A[i], A[r])]
         r += 1
     return r
 
@@ -356,7 +429,7 @@ def _number(x, what: str) -> sympy.Expr:
 
 def _equal(a, b, what: str) -> bool:
     """a = b, both proved defined near w0: exactly (a zero difference, or exact cancellation of functions)."""
-    d = sympy.expand(a - b)
+    d = _expand(a - b)
     if d == 0:
         return True
     if d.free_symbols:
@@ -377,6 +450,10 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     if not isinstance(report, dict):
         raise _Fail("the report is not a JSON object")
     _keys(report, _REPORT_KEYS, "the report")
+    if "model" in report:  # certify MODEL --json: which model the functions come from (verify.fields.check_model)
+        problem = check_model(report["model"])
+        if problem:
+            raise _Fail(problem)
     sysj = report.get("system")
     if not isinstance(sysj, dict):
         raise _Fail("the report's 'system' (the constraint functions) is missing or not an object")
@@ -423,6 +500,9 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
         _defined(phi, at, f"phi {name}")
     checked.append("every constraint function is analytic at w0 (denominators, roots and logs proved nonzero "
                    "or positive there)")
+    if "model" in report:
+        checked.append("model block well formed (name, sha256, exact configuration); that the functions are the "
+                       "model's is not checked here (symclosure check REPORT --model FILE re-derives them)")
     if given is not None:
         _same_system(given, names, rows, phis, w0, syms)
         checked.append("the report is about the given constraint system")
@@ -431,7 +511,7 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
             raise _Fail(f"constraint {name} is not active at w0 (phi(w0) = {_show((phi.xreplace(at)))})")
     checked.append(f"every constraint is active at w0 ({n} constraints, g = {g})")
     grads = [[sympy.diff(phi, x) for x in X] for phi in phis]
-    M = [[sympy.expand(d.xreplace(at)) for d in row] for row in grads]
+    M = [[_expand(d.xreplace(at)) for d in row] for row in grads]
     H = [sympy.Matrix(g, g, lambda a, b: sympy.diff(grads[i][a], X[b]).xreplace(at)) for i in range(n)]
     if "matrix" in report:
         rep = _list(report["matrix"], "matrix", n)
@@ -476,7 +556,7 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     if any(s < 0 for s in signs) or not any(s > 0 for s in signs):
         raise _Fail("weights must be >= 0 and not all zero")
     for j in range(g):
-        s = sympy.expand(sum(lam[i] * M[i][j] for i in range(n)))
+        s = _expand(sum(lam[i] * M[i][j] for i in range(n)))
         if not _zero(s, f"(weights^T M)[{names[j]}]"):
             raise _Fail(f"weights^T M is not zero (column {names[j]}: {_show((s))})")
     checked.append("weights >= 0, nonzero, weights^T M = 0: no strict first-order motion (Gordan)")
@@ -487,7 +567,7 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
          for k, z in enumerate(_list(so.get("basis"), "basis"))]
     for k, z in enumerate(Z):
         for i in S:
-            if not _zero(sympy.expand(sum(M[i][j] * z[j] for j in range(g))), f"M z[{k}]"):
+            if not _zero(_expand(sum(M[i][j] * z[j] for j in range(g))), f"M z[{k}]"):
                 raise _Fail(f"basis vector {k} is not in the kernel of the weighted rows (row {rows[i]})")
     r = _rank([M[i] for i in S], "rank M_S")
     if len(Z) != g - r or _rank(Z, "rank Z") != len(Z):
@@ -503,9 +583,9 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
             for b in range(g):
                 if not _equal(Q[a, b], _number(row[b], f"form[{a}][{b}]"), f"form[{a}][{b}]"):
                     raise _Fail(f"form[{a}][{b}] is not (sum weights Hess phi)[{a}][{b}] = "
-                                f"{_show((sympy.expand(Q[a, b])))}")
+                                f"{_show(_expand(Q[a, b]))}")
     Zm = sympy.Matrix(Z).T if Z else sympy.zeros(g, 0)
-    R = (Zm.T * Q * Zm).applyfunc(sympy.expand)
+    R = (Zm.T * Q * Zm).applyfunc(_expand)
     k = len(Z)
     rep = _list(so.get("reduced_form"), "reduced_form", k)
     for a in range(k):
@@ -572,7 +652,7 @@ def _inertia(obj, R, k, checked):
         raise _Fail("inertia must be an object with integer 'positive', 'zero' and 'negative'")
     x = sympy.Symbol("x")
     coeffs = sympy.Poly(R.charpoly(x).as_expr(), x).all_coeffs() if k else [sympy.Integer(1)]
-    signs = [_sign(sympy.expand(c), "a coefficient of the characteristic polynomial") for c in coeffs]
+    signs = [_sign(_expand(c), "a coefficient of the characteristic polynomial") for c in coeffs]
     zero = next((m for m, s in enumerate(reversed(signs)) if s != 0), 0)
 
     def changes(seq):
