@@ -407,10 +407,24 @@ def test_audit_a_bad_catalogue(tmp_path, case):
     _assert_refusal(["audit", f], f)
 
 
-def test_audit_a_missing_catalogue_and_a_bad_dimension(tmp_path):
+def test_audit_a_missing_catalogue(tmp_path):
     _assert_refusal(["audit", tmp_path / "nope.toml"], tmp_path / "nope.toml")
-    err = _assert_refusal(["audit", ROOT / "catalogue" / "other_hands.toml", "--d", "0"], "--d")
-    assert "expected an object dimension >= 1" in err
+
+
+@pytest.mark.parametrize("d", ["0", "7", "--d=-3", "x", "2.5", "", "--d=--", "\u0663", "9" * 5000])
+def test_audit_a_bad_dimension(d):
+    """d of eq. 54 is the dimension of the object's configuration space: 1 to 6 (a rigid body has six motions)."""
+    option = [d] if d.startswith("--d=") else ["--d", d]
+    err = _assert_refusal(["audit", ROOT / "catalogue" / "other_hands.toml", *option], "--d")
+    assert "expected an object dimension 1 to 6" in err and len(err) < MAX_LINE, err
+
+
+@pytest.mark.parametrize("d", ["1", "2", "4", "5"])
+def test_audit_a_dimension_below_six(d):
+    """Fewer than six object motions are studied (Fig. 3: d = 1); a model's object.motions may list any 1 to 6 of them."""
+    status, out, err = _run(["audit", ROOT / "catalogue" / "other_hands.toml", "--d", d, "--format", "json"])
+    assert status == 0 and err == "", err
+    assert json.loads(out)["d"] == [int(d)]
 
 
 # -- audit-paper --seed FILE ----------------------------------------------------------------------
