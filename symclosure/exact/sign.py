@@ -43,7 +43,7 @@ This module also holds THE exact tidying of symclosure, :func:`tidy`
 from __future__ import annotations
 
 from fractions import Fraction
-from math import lcm
+from math import comb, lcm
 
 import sympy
 from flint import arb, fmpq, fmpq_poly, fmpz_poly
@@ -54,7 +54,12 @@ from symclosure.errors import FloatInputError, SignUndecidable, UnsupportedEntry
 from symclosure.exact import interval
 from symclosure.exact.parse import clip, exact_value
 
-__all__ = ["MAX_ZERO_TEST_BITS", "SignUndecidable", "degree_bound", "is_zero", "sign", "tidy", "vanishes_identically"]
+__all__ = ["MAX_EXPANSION_TERMS", "MAX_ZERO_TEST_BITS", "SignUndecidable", "degree_bound", "is_zero", "sign", "tidy", "vanishes_identically"]
+
+#: Most terms that the sign oracle lets ``sympy.expand`` make of one number (estimated from its tree before
+#: expanding: ``(a + b)**n`` makes n + 1): :func:`tidy` leaves a larger number as it is, and exact
+#: cancellation (:func:`vanishes_identically`) is not tried on it.
+MAX_EXPANSION_TERMS = 500
 
 #: Largest separation exponent k (``|e| > 2^-k`` for a nonzero algebraic e) for which the sign oracle
 #: proves a zero from an Arb ball (at up to 2k + 64 bits); a larger k leaves the zero unproved.
@@ -95,12 +100,53 @@ def tidy(e) -> sympy.Expr:
         raise FloatInputError(f"a float {clip(e)} reached an exact computation; give exact values")
     if e.free_symbols:
         return sympy.cancel(sympy.together(e))
+    if _expansion_terms(e) is None:  # a number whose expansion would pass MAX_EXPANSION_TERMS: left as it is
+        return e
     if e.has(*_TRIG) and all(_small_multiple(f.args[0]) for f in e.atoms(*_TRIG)):
         e = sympy.expand_trig(e)
     e = sympy.expand(e)
     if not e.has(sympy.Function):
         e = sympy.radsimp(e)
     return e
+
+
+def _expansion_terms(e) -> int | None:
+    """An upper bound on the number of terms of ``sympy.expand(e)``, or None when it passes MAX_EXPANSION_TERMS.
+
+    ``(a + b + c)**n`` makes at most ``C(n + 2, 2)`` terms; products multiply,
+    sums add; ``expand`` also works inside functions and roots, whose
+    arguments are bounded in turn. (Deliberate twin of the verifier's
+    ``verify/order2._terms``.)
+
+    >>> _expansion_terms(sympy.sympify("(sqrt(2) + cos(1))**3 * (1 + sqrt(3))")), _expansion_terms(sympy.sympify("(sqrt(2) + 1)**600"))
+    (8, None)
+    """
+    cap = MAX_EXPANSION_TERMS
+
+    def terms(x) -> int:
+        if x.is_Add:
+            n = sum(terms(a) for a in x.args)
+        elif x.is_Mul:
+            n = 1
+            for a in x.args:
+                n *= terms(a)
+                if n > cap:
+                    break
+        elif x.is_Pow and x.exp.is_Integer:
+            k, p = terms(x.base), abs(int(x.exp))
+            n = 1 if k == 1 else comb(p + k - 1, k - 1) if p <= cap else cap + 1
+        else:
+            for a in x.args:
+                terms(a)
+            n = 1
+        if n > cap:
+            raise _OutOfScope
+        return n
+
+    try:
+        return terms(e)
+    except _OutOfScope:
+        return None
 
 
 def _small_multiple(arg) -> bool:
@@ -131,8 +177,9 @@ def degree_bound(e) -> int | None:
     Trigonometric functions of rational multiples of pi lie in a cyclotomic
     field ``Q(zeta_N)`` (N = lcm(4q)) of degree ``phi(N)``, in its real subfield
     (degree ``phi(N)/2``) when ``I`` does not occur: every sub-expression is then
-    real wherever e is defined and real (roots of positive numbers). Each
-    distinct root ``A**(p/q)`` at most multiplies the degree by q; or, the
+    real wherever e is defined and real (roots of positive numbers). The
+    roots ``A**(p/q)`` of one base A all lie in ``Q(A**(1/L))``, L the lcm of
+    their q: each base at most multiplies the degree by L; or, the
     smaller bound, ``sqrt(a/b)`` (a, b > 0) joins the cyclotomic field, as
     ``sqrt(ab)/b`` lies in ``Q(zeta_4ab)`` (Gauss sums).
 
@@ -165,8 +212,11 @@ def degree_bound(e) -> int | None:
     def bound(N, others):
         d = int(sympy.totient(N)) if N > 1 else 1
         d = d // 2 if real and N > 2 else d
+        by_base: dict = {}  # A**(p/q) = (A**(1/L))**(pL/q) (principal values): one factor L = lcm(q) per base A
         for node in others:
-            d *= int(node.exp.q)
+            by_base[node.base] = lcm(by_base.get(node.base, 1), int(node.exp.q))
+        for L in by_base.values():
+            d *= L
         return d
 
     best = bound(N, roots)
@@ -180,15 +230,18 @@ def degree_bound(e) -> int | None:
 def _cyclotomic_zero(e, N: int) -> bool | None:
     """Exact zero test in the cyclotomic field Q(zeta_N): True / False, or None when e is not in its scope.
 
-    The scope: rationals, ``I`` and sin, cos, tan, cot of rational multiples
-    of pi whose denominators divide N/2 (4 | N), combined by sums, products
-    and integer powers. ``z -> exp(2 pi i / N)`` is a field isomorphism
+    The scope: rationals, ``I``, sin, cos, tan, cot of rational multiples
+    of pi whose denominators divide N/2 (4 | N), and ``sqrt(m)`` (m a positive
+    integer, 4m | N), combined by sums, products and integer powers. ``z -> exp(2 pi i / N)`` is a field isomorphism
     ``Q[z]/(Phi_N) -> Q(zeta_N)`` (Phi_N, the N-th cyclotomic polynomial, is
     irreducible over Q), so e = 0 exactly when its image, reduced modulo Phi_N
     (python-flint ``fmpq_poly``), is the zero polynomial. With ``u = pi a/b``
     and ``k = a N/(2b)``: ``cos u = (z^k + z^-k)/2``, ``sin u = (z^k - z^-k)/(2i)``,
     ``i = z^(N/4)``, ``tan = sin/cos``, ``cot = cos/sin``; a division inverts its
-    residue (extended gcd with Phi_N), and raises :class:`SignUndecidable`
+    residue (extended gcd with Phi_N); ``sqrt(2) = z^(N/8) + z^(-N/8)``, and
+    for an odd prime p the Gauss sum ``g_p = sum_a (a/p) z^(a N/p)`` is
+    ``sqrt(p)`` when ``p = 1 (mod 4)`` and ``i sqrt(p)`` when ``p = 3 (mod 4)``
+    (Gauss's sign theorem). It raises :class:`SignUndecidable`
     when the divisor is exactly 0 (e is then undefined). Cost: a few products
     of polynomials of degree < phi(N) per node of e.
     """
@@ -203,6 +256,36 @@ def _cyclotomic_zero(e, N: int) -> bool | None:
             raise SignUndecidable(f"{clip(sympy.sstr(e))} divides by a number that is exactly 0 (undefined)")
         g, s, _ = r.xgcd(phi)  # s r + t phi = g, a nonzero constant (phi irreducible, r != 0 mod phi)
         return (s / g.coeffs()[0]) % phi
+
+    def power(b, n: int):
+        if n < 0:
+            b, n = inverse(b), -n
+        r = fmpq_poly([1])
+        while n:  # square and multiply, reduced at every step
+            if n & 1:
+                r = (r * b) % phi
+            n >>= 1
+            if n:
+                b = (b * b) % phi
+        return r
+
+    def square_root(m: int):
+        """sqrt(m), m > 0: a product of sqrt(2) = z_8 + 1/z_8 and of Gauss sums (Gauss: g_p = sqrt(p) or i sqrt(p))."""
+        r = fmpq_poly([1])
+        for p, k in sympy.factorint(m).items():
+            if k % 2 == 0:
+                r = r * p ** (k // 2)
+                continue
+            r = r * p ** (k // 2)
+            if p == 2:
+                s = power_of_z(N // 8) + power_of_z(-(N // 8))
+            else:  # g_p = sum_a (a/p) zeta_p^a; g_p^2 = (-1)^((p-1)/2) p, and g_p = sqrt(p) (p = 1 mod 4), i sqrt(p)
+                g = fmpq_poly([0])
+                for a in range(1, p):
+                    g = g + (1 if pow(a, (p - 1) // 2, p) == 1 else -1) * power_of_z(a * (N // p))
+                s = g if p % 4 == 1 else (g * power_of_z(-(N // 4))) % phi  # -i g = sqrt(p)
+            r = (r * s) % phi
+        return r
 
     def image(x):  # raises _OutOfScope for a node outside Q(zeta_N)
         if x in memo:
@@ -220,17 +303,7 @@ def _cyclotomic_zero(e, N: int) -> bool | None:
             for a in x.args:
                 r = (r * image(a)) % phi
         elif x.is_Pow and x.exp.is_Integer:
-            n = int(x.exp)
-            b = image(x.base)
-            if n < 0:
-                b, n = inverse(b), -n
-            r, sq = fmpq_poly([1]), b
-            while n:  # square and multiply, reduced at every step
-                if n & 1:
-                    r = (r * sq) % phi
-                n >>= 1
-                if n:
-                    sq = (sq * sq) % phi
+            r = power(image(x.base), int(x.exp))
         elif isinstance(x, _TRIG):
             q = interval.pi_multiple(x.args[0])
             if q is None or N % (2 * q.denominator):
@@ -238,7 +311,12 @@ def _cyclotomic_zero(e, N: int) -> bool | None:
             k = q.numerator * (N // (2 * q.denominator))
             c = (power_of_z(k) + power_of_z(-k)) / 2
             s = ((power_of_z(-k) - power_of_z(k)) * power_of_z(N // 4) / 2) % phi  # (z^k - z^-k) / (2i)
-            r = {sympy.cos: c, sympy.sin: s, sympy.tan: s * inverse(c) % phi, sympy.cot: c * inverse(s) % phi}[x.func]
+            r = {sympy.cos: lambda: c, sympy.sin: lambda: s, sympy.tan: lambda: s * inverse(c) % phi,
+                 sympy.cot: lambda: c * inverse(s) % phi}[x.func]()
+        elif x.is_Pow and x.exp.is_Rational and x.exp.q == 2 and x.base.is_Integer and x.base > 0:
+            if N % (4 * int(x.base)):
+                raise _OutOfScope
+            r = power(square_root(int(x.base)), int(x.exp.p))
         else:
             raise _OutOfScope
         memo[x] = r
@@ -255,8 +333,15 @@ class _OutOfScope(Exception):
 
 
 def _cyclotomic_order(e) -> int | None:
-    """N = lcm(4, 2b) over the angles ``pi a/b`` of e's trigonometric atoms; None when e has any other atom."""
-    N = 4
+    """The N of a cyclotomic field Q(zeta_N) that holds e, for :func:`_cyclotomic_zero`, or None.
+
+    N = lcm(4, 2b, 4m) over the angles ``pi a/b`` of e's trigonometric atoms and
+    the integers m of its square roots ``m**(p/2)`` (``sqrt(m)`` lies in
+    ``Q(zeta_4m)``); None when e has any other atom, or when ``phi(N)`` exceeds
+    twice :data:`symclosure.limits.MAX_ALGEBRAIC_DEGREE` (N is never factored beyond
+    ``2 MAX_ALGEBRAIC_DEGREE^2``, nor is an m beyond ``MAX_ALGEBRAIC_DEGREE^2``).
+    """
+    N, top = 4, 2 * limits.MAX_ALGEBRAIC_DEGREE**2
     stack = [e]
     while stack:
         x = stack.pop()
@@ -265,11 +350,16 @@ def _cyclotomic_order(e) -> int | None:
         if x.is_Add or x.is_Mul or (x.is_Pow and x.exp.is_Integer):
             stack.extend(x.args)
             continue
-        q = interval.pi_multiple(x.args[0]) if isinstance(x, _TRIG) else None
-        if q is None:
+        if x.is_Pow and x.exp.is_Rational and x.exp.q == 2 and x.base.is_Integer and 0 < x.base <= top // 2:
+            N = lcm(N, 4 * int(x.base))
+        else:
+            q = interval.pi_multiple(x.args[0]) if isinstance(x, _TRIG) else None
+            if q is None:
+                return None
+            N = lcm(N, 2 * q.denominator)
+        if N > top:
             return None
-        N = lcm(N, 2 * q.denominator)
-    return N
+    return N if int(sympy.totient(N)) <= 2 * limits.MAX_ALGEBRAIC_DEGREE else None
 
 
 class _Height:
@@ -470,9 +560,14 @@ def vanishes_identically(e) -> bool:
     e = sympy.sympify(e)
     if e == 0:
         return True
+    if _expansion_terms(e) is None:  # its expansion would pass MAX_EXPANSION_TERMS: not proved
+        return False
     atoms: dict = {}
     relations: list = []
-    numerator = sympy.expand(sympy.fraction(sympy.together(_polynomial_form(e, atoms, relations)))[0])
+    numerator = sympy.fraction(sympy.together(_polynomial_form(e, atoms, relations)))[0]
+    if _expansion_terms(numerator) is None:  # together multiplied the denominators out
+        return False
+    numerator = sympy.expand(numerator)
     if numerator == 0:
         return True
     if not relations:

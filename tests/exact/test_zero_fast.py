@@ -62,7 +62,8 @@ def test_the_cyclotomic_reduction_itself():
     assert oracle._cyclotomic_zero(e + sympy.Rational(1, 10**40), N) is False
     i = sympy.I
     assert oracle._cyclotomic_zero(sympy.Mul(1 + i, 1 - i, evaluate=False) - 2, 4) is True
-    assert oracle._cyclotomic_order(S("sqrt(2) + cos(pi/7)")) is None  # a root: not in scope
+    assert oracle._cyclotomic_order(S("sqrt(2) + cos(pi/7)")) == 56  # sqrt(2) lies in Q(zeta_8)
+    assert oracle._cyclotomic_order(S("2**(1/3) + cos(pi/7)")) is None  # a cube root: not in scope
     assert oracle._cyclotomic_order(S("cos(1)")) is None
 
 
@@ -84,13 +85,39 @@ def test_separation_bits_follow_liouville():
 
 
 def test_a_separation_bound_beyond_the_limit_is_named():
-    c = sympy.cos(2 * pi / 101)
-    a = sympy.sqrt(3) + c
-    zero = a**2 - (3 + 2 * sympy.sqrt(3) * c + c**2)  # 0, but not by sympy's automatic evaluation
+    c = sympy.cos(2 * pi / 61)
+    a = sympy.cbrt(2) + c
+    zero = a**2 - (sympy.cbrt(2) ** 2 + 2 * sympy.cbrt(2) * c + c**2)  # 0, not by sympy's automatic evaluation
     e = sympy.Mul(zero, a**3000, evaluate=False)
     assert degree_bound(e) <= limits.MAX_ALGEBRAIC_DEGREE
     s, why = oracle._algebraic_sign(e)
     assert s is None and "MAX_ZERO_TEST_BITS" in why and f"{MAX_ZERO_TEST_BITS:,}" in why
+
+
+def test_a_hidden_zero_times_a_huge_power_is_decided_exactly():
+    # with sqrt(3) the number is cyclotomic (Gauss sums): the reduction modulo Phi_N decides it, no expansion
+    c = "cos(2*pi/101)"
+    hidden = f"((sqrt(3) + {c})**2 - (3 + 2*sqrt(3)*{c} + {c}**2))*(sqrt(3) + {c})**2000"
+    assert sign(hidden) == 0
+    assert sign(f"{hidden} + 10**-40") == 1
+
+
+@pytest.mark.parametrize("p", [7, 11, 13, 17, 19, 23, 29, 31, 97, 101])
+def test_square_roots_are_gauss_sums_with_gauss_sign(p):
+    # sqrt(p) = sum_a (a/p) cos(2 pi a/p) for p = 1 (mod 4), sum_a (a/p) sin(2 pi a/p) for p = 3 (mod 4):
+    # the trigonometric images and the Gauss-sum image of sqrt(p) are computed by different code
+    trig = sympy.sin if p % 4 == 3 else sympy.cos
+    g = sympy.Add(*[sympy.legendre_symbol(a, p) * trig(2 * pi * a / p) for a in range(1, p)])
+    for e, zero in ((sympy.sqrt(p) - g, True), (sympy.sqrt(p) + g, False), (sympy.sqrt(2 * p) - sympy.sqrt(2) * g, True)):
+        N = oracle._cyclotomic_order(e)
+        assert N is not None and oracle._cyclotomic_zero(e, N) is zero
+    assert sign(sympy.sqrt(p) - g) == 0
+
+
+def test_the_square_root_of_two_and_the_eighth_roots_of_unity():
+    e = sympy.sqrt(6) - 4 * sympy.sin(pi / 4, evaluate=False) * sympy.cos(pi / 6, evaluate=False)
+    assert oracle._cyclotomic_zero(e, oracle._cyclotomic_order(e)) is True
+    assert oracle._cyclotomic_zero(sympy.sqrt(5) - 1, 4) is None  # 20 does not divide N = 4: out of scope
 
 
 def test_beyond_the_degree_limit_is_undecidable_with_the_limit_named():
