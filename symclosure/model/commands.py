@@ -355,7 +355,8 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
     known = set(hand.joints) | {c for d in drives.values() for c in d.coordinates.values()} | set(pose_symbols())
     for name in assignments:
         if name not in known:
-            raise InputError(f"{path}: --at {name}: unknown coordinate; expected one of {', '.join(sorted(known))}")
+            raise InputError(f"{path}: --at {name if len(name) <= 80 else clip(name)}: unknown coordinate; expected "
+                             f"one of {', '.join(sorted(known))}")
     _read_given(model, assignments)
     conf = model.configuration_with(assignments)
     if model.grasp.pairings:  # contacts given by geometry: proved to touch here (gap 0), or refused naming one

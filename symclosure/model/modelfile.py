@@ -56,6 +56,7 @@ from pathlib import Path
 import sympy
 
 from symclosure.errors import InputError
+from symclosure.exact.parse import clip
 from symclosure.files import read_text
 from symclosure.model.contacts import Contact
 from symclosure.model.fingers import Finger, Joint, rotation
@@ -619,6 +620,9 @@ def parse_assignments(items, where: str = "--at") -> dict[str, str]:
     Traceback (most recent call last):
       ...
     symclosure.errors.InputError: --at 'theta_1': expected name=value, e.g. theta_1_1=30deg or x_1=1/2
+
+    ``where`` names the option in errors; a command line passes ``"FILE: --at"``, so that
+    the one line names the file too. A long item is echoed clipped.
     """
     out = {}
     for item in items or ():
@@ -629,8 +633,8 @@ def parse_assignments(items, where: str = "--at") -> dict[str, str]:
             name, eq, value = part.partition("=")
             name, value = name.strip(), value.strip()
             if not eq or not name.isidentifier() or not value:
-                raise InputError(f"{where} {part!r}: expected name=value, e.g. theta_1_1=30deg or x_1=1/2")
+                raise InputError(f"{where} {clip(part)}: expected name=value, e.g. theta_1_1=30deg or x_1=1/2")
             if name in out:
-                raise InputError(f"{where}: {name} is given twice")
+                raise InputError(f"{where}: {name if len(name) <= 80 else clip(name)} is given twice")
             out[name] = value
     return out
