@@ -25,6 +25,10 @@ neighbour configuration). The sign is *proved*:
    else its sign needs a ball that excludes 0 up to
    :data:`symclosure.exact.interval.MAX_PRECISION` bits.
 
+No step expands a number into more than :data:`MAX_EXPANSION_TERMS` terms
+(``sympy.expand`` of ``(sqrt(3) + cos(2*pi/101))**2000`` alone takes seconds):
+:func:`tidy` leaves such a number as it is, and exact cancellation is not tried.
+
 A number that none of these decides raises :class:`SignUndecidable`: never a
 guess. ``sympy.simplify`` (a heuristic rewrite) and ``sympy.minimal_polynomial``
 (unbounded time: degree 120 took 42 s) are never used.

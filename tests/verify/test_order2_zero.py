@@ -142,3 +142,15 @@ def test_expansions_are_bounded():
     fractions = sympy.Add(*[1 / (y + 1) for y in ys])  # together: 30 * 2^29 terms in the numerator
     assert _cancels(fractions - fractions.func(*fractions.args[1:]) - fractions.args[0]) is True  # 0 at once
     assert _cancels(fractions + 1) is False  # not proved, and at once
+
+
+def test_height_bounds_stay_bounded_and_a_large_square_root_keeps_a_degree():
+    from symclosure.verify.irrational import _Oracle
+
+    a = sympy.cos(sympy.pi / 61) + 3
+    e = (a**-10000 + 1) ** -10000 - 1  # exact height integers would have about 10^12 bits
+    assert _separated(e) == (-1, 60)  # the sign by balls; no exact height bound was built
+    # sqrt of an 21-digit number: its cyclotomic bound passes MAX_PI_DENOMINATOR, the quadratic one holds
+    assert _Oracle._field_degree([sympy.sqrt(10**20 + 1) + sympy.cos(sympy.pi / 7)]) == 12
+    zero = sympy.sqrt(10**20 + 1) * sympy.cos(sympy.pi / 7) - sympy.sqrt(10**20 + 1) * (2 * sympy.cos(sympy.pi / 14) ** 2 - 1)
+    assert _sign(zero, "w") == 0
