@@ -1,8 +1,10 @@
 """The independent checker: re-verifies a verdict from its certificate alone.
 
-It shares no code with the solver. It imports nothing but :mod:`fractions` and
-:mod:`dataclasses`, reads the JSON form of a report (exact numbers as strings),
-and checks, in plain rational arithmetic, the claims of DESIGN.md:
+It shares no code with the solver. It reads the JSON form of a report (exact
+numbers as strings) with its own parser, clears denominators row by row (a
+positive row factor changes neither the sign of ``M v`` nor whether
+``lambda^T M = 0``), and checks with FLINT's exact integer matrices
+(``flint.fmpz_mat``) the claims of DESIGN.md:
 
 * ``not-form-closed``: ``M motion > 0`` in every row (eq. 36);
 * ``form-closed``: ``weights > 0``, ``weights^T M = 0`` and the ``basis_rows``
@@ -12,6 +14,10 @@ and checks, in plain rational arithmetic, the claims of DESIGN.md:
   The equality rows are proved too: they are the support of the weights, and
   the motion is strict on every other row. The free cone's lineality basis is
   checked to span ker M exactly, and every ray to lie in C.
+
+A rank is only ever used as a lower bound (``rank >= k``): a rank modulo a prime
+never exceeds the rank over Q, so a large one proves it; otherwise FLINT's exact
+``fmpz_mat.rank`` decides.
 
 What it does not prove: that the list of extreme rays is complete (that rests
 on cddlib's double description).
@@ -30,6 +36,7 @@ True
 
 from __future__ import annotations
 
+import math
 import re
 import sys
 from decimal import Decimal
@@ -40,7 +47,7 @@ from symclosure.verify.inputs import MAX_ENTRY_CHARS, echo
 # The module header and limits mirror verify/irrational.py on purpose: each checker stands alone.
 from symclosure.verify.result import CheckResult
 
-__all__ = ["CheckResult", "check_report"]
+__all__ = ["CheckResult", "MAX_CLEARED_BITS", "check_report"]
 
 VERDICTS = ("not-form-closed", "form-closed", "undetermined")
 PATHS = ("rational", "scaled-to-rational", "algebraic", "interval")
@@ -51,7 +58,14 @@ class _Fail(Exception):
 
 
 _TOKEN = re.compile(r"\s*[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?(\s*/\s*[+-]?\d+)?\s*")
+_LONG_INT = re.compile(r"\s*([+-]?)([0-9]+)\s*")
+_SHORT = 1000  # digits that int() reads at once; FLINT reads longer ones (CPython's int(str) is quadratic)
 MAX_EXPONENT = 10_000  # a decimal exponent beyond this is refused, not expanded
+#: Most bits the checker spends on clearing denominators: the sum over the rows of M of (entries x bits of the
+#: row's common denominator), and the same for one certificate vector. A bound on memory: denominators that
+#: share no factor multiply.
+MAX_CLEARED_BITS = 1 << 28
+_PRIMES = ((1 << 61) - 1, (1 << 31) - 1)  # the moduli of the rank's lower bounds (two Mersenne primes)
 
 
 def _number(x, what):
@@ -84,92 +98,131 @@ def _number(x, what):
         raise _Fail(f"{what}: {echo(x)} is not an exact rational") from None
 
 
+def _ratio(x, what):
+    """(p, q) with x = p / q and q > 0, the number :func:`_number` reads (not always in lowest terms).
+
+    The common forms ("3", "-7/2", Fractions, ints) are read directly; every other one, and every
+    refusal, goes through :func:`_number`.
+
+    >>> _ratio(" -6/4 ", "x"), _ratio(Fraction(3, 2), "x"), _ratio("0.25", "x")
+    ((-6, 4), (3, 2), (1, 4))
+    """
+    t = type(x)
+    if t is Fraction:
+        return x.numerator, x.denominator
+    if t is int:
+        return x, 1
+    if t is str and len(x) <= MAX_ENTRY_CHARS and "_" not in x:
+        num, slash, den = x.partition("/")
+        p = _int(num)
+        q = _int(den) if slash else 1
+        # int() takes "+4", "-4" and " 4" as a denominator, Fraction none of them, nor "3 /4"
+        if p is not None and q is not None and q > 0 and (not slash or "+" not in den and
+                                                           num[-1:] == num[-1:].strip() and den[:1] == den[:1].strip()):
+            return p, q
+    f = _number(x, what)
+    return f.numerator, f.denominator
+
+
+def _int(s):
+    """int(s), or None where int() or FLINT cannot read it (then :func:`_number` decides)."""
+    if len(s) <= _SHORT:
+        try:
+            return int(s)
+        except ValueError:
+            return None
+    m = _LONG_INT.fullmatch(s)
+    if m is None:
+        return None
+    # FLINT is imported here and below on first use: importing this module stays light (tests/test_architecture.py)
+    import flint
+
+    v = int(flint.fmpz(m.group(2)))
+    return -v if m.group(1) == "-" else v
+
+
 def _vector(obj, length, what):
     if not isinstance(obj, (list, tuple)):
         raise _Fail(f"{what} is missing or not a list")
     if len(obj) != length:
         raise _Fail(f"{what} has {len(obj)} entries; expected {length}")
-    return [_number(x, f"{what}[{i}]") for i, x in enumerate(obj)]
+    return [Fraction(*_ratio(x, f"{what}[{i}]")) for i, x in enumerate(obj)]
 
 
-def _common(v):
-    """(integers, d) with v = integers / d and d > 0."""
-    d = 1
-    for x in v:
-        d = d * x.denominator // _gcd(d, x.denominator)
-    return [int(x * d) for x in v], d
+def _lcm(denominators, size, what, spent=0):
+    """The lcm m of the denominators, refused once ``spent + size * bits(m)`` exceeds MAX_CLEARED_BITS."""
+    m = 1
+    for q in denominators:
+        if m % q:
+            m = m // math.gcd(m, q) * q
+            if spent + m.bit_length() * size > MAX_CLEARED_BITS:
+                before = f", after {spent:,} bits for the rows before" if spent else ""
+                raise _Fail(f"{what}: a common denominator of {m.bit_length():,} bits for {size} entries{before}, beyond "
+                            f"the verifier's limit MAX_CLEARED_BITS = {MAX_CLEARED_BITS:,} (entries x bits of their "
+                            "common denominator)")
+    return m
 
 
-def _products(Mi, v):
-    """M v up to one positive factor per row (signs and zeros exact); Mi = integer rows of M."""
-    ints, _ = _common(v)
-    return [sum(a * b for a, b in zip(row, ints)) for row in Mi]
+def _clear(pairs, what, spent=0):
+    """(integers z, m > 0) with ``p / q = z / m`` for each pair (p, q): m is the lcm of the q.
+
+    >>> _clear([(1, 2), (-1, 3), (0, 1)], "v")
+    ([3, -2, 0], 6)
+    """
+    m = _lcm((q for _, q in pairs), len(pairs), what, spent)
+    return [p * (m // q) for p, q in pairs], m
 
 
-def _left_products(Mi, d, lam, g):
-    """lambda^T M up to one positive factor, with M_i = Mi_i / d_i."""
-    mu, _ = _common([x / di for x, di in zip(lam, d)])
-    return [sum(mu[i] * Mi[i][j] for i in range(len(Mi))) for j in range(g)]
+def _integers(v, what):
+    """v (Fractions) times a positive integer: integers with the signs and zeros of v."""
+    return _clear([(x.numerator, x.denominator) for x in v], what)[0]
 
 
-def _integer_rows(rows, multipliers=None):
-    out = []
-    for row in rows:
-        m = 1
-        for x in row:
-            m = m * x.denominator // _gcd(m, x.denominator)
-        out.append([x.numerator * (m // x.denominator) for x in row])
-        if multipliers is not None:
-            multipliers.append(m)
-    return out
+def _matrix(rows, ncols):
+    """FLINT's exact integer matrix with these rows (lists of ints of length ncols)."""
+    import flint
+
+    return flint.fmpz_mat(len(rows), ncols, [x for r in rows for x in r])
 
 
-def _gcd(a, b):
-    while b:
-        a, b = b, a % b
-    return a
+def _products(Z, v, what):
+    """M v up to one positive factor per row (signs and zeros exact); Z = integer rows of M."""
+    return (Z * _matrix([[x] for x in _integers(v, what)], 1)).entries()
 
 
-def _rank_mod(rows, ncols, p):
-    a = [[x % p for x in row] for row in rows]
-    r = 0
-    for c in range(ncols):
-        piv = next((i for i in range(r, len(a)) if a[i][c]), None)
-        if piv is None:
-            continue
-        a[r], a[piv] = a[piv], a[r]
-        inv = pow(a[r][c], p - 2, p)
-        for i in range(r + 1, len(a)):
-            if a[i][c]:
-                f = a[i][c] * inv % p
-                a[i] = [(x - f * y) % p for x, y in zip(a[i], a[r])]
-        r += 1
-    return r
+def _left_products(Z, d, lam):
+    """lambda^T M exactly (FLINT rationals), with M_i = Z_i / d_i."""
+    dens = [x.denominator * di for x, di in zip(lam, d)]
+    _lcm(dens, len(dens), "weights")  # FLINT clears these denominators: bound them first
+    import flint
+
+    mu = flint.fmpq_mat(1, len(lam), [flint.fmpq(x.numerator, q) for x, q in zip(lam, dens)])
+    return (mu * flint.fmpq_mat(Z)).entries()
 
 
-def _rank_exact(rows, ncols):
-    """Fraction-free (Bareiss) elimination over the integers."""
-    a = [list(r) for r in rows]
-    r, prev = 0, 1
-    for c in range(ncols):
-        piv = next((i for i in range(r, len(a)) if a[i][c] != 0), None)
-        if piv is None:
-            continue
-        a[r], a[piv] = a[piv], a[r]
-        for i in range(r + 1, len(a)):
-            a[i] = [(a[r][c] * a[i][j] - a[i][c] * a[r][j]) // prev for j in range(ncols)]
-        prev = a[r][c]
-        r += 1
-    return r
-
-
-def _rank_at_least(rows, ncols, k):
-    """True iff the integer matrix ``rows`` has rank >= k. A rank modulo the prime 2^61 - 1 never exceeds the
-    rank over Q, so a large one proves the claim; otherwise compute exactly."""
+def _rank_at_least(Z, k):
+    """True iff the integer matrix Z has rank >= k. A rank modulo a prime never exceeds the rank over Q,
+    so a large one proves the claim; otherwise FLINT's exact rank decides."""
     if k <= 0:
         return True
-    ints = rows
-    return _rank_mod(ints, ncols, (1 << 61) - 1) >= k or _rank_exact(ints, ncols) >= k
+    import flint
+
+    return any(flint.nmod_mat(Z, p).rank() >= k for p in _PRIMES) or Z.rank() >= k
+
+
+def _integer_matrix(matrix):
+    """(rows, Z, d): row i of M is rows[i] / d[i] with d[i] > 0, and Z = fmpz_mat(rows)."""
+    rows, d, bits = [], [], 0
+    for i, row in enumerate(matrix):
+        ints, m = _clear([_ratio(x, f"M[{i}][{j}]") for j, x in enumerate(row)], f"M[{i}]", bits)
+        bits += m.bit_length() * len(ints)
+        rows.append(ints)
+        d.append(m)
+    n = len(rows)
+    g = len(rows[0]) if n else 0
+    if n == 0 or g == 0 or any(len(r) != g for r in rows):
+        raise _Fail("M must be a non-empty rectangular matrix")
+    return rows, _matrix(rows, g), d
 
 
 def check_report(matrix, report: dict) -> CheckResult:
@@ -202,15 +255,8 @@ def check_report(matrix, report: dict) -> CheckResult:
         return check_irrational_report(matrix, report)
     checked: list[str] = []
     try:
-        M = [[_number(x, f"M[{i}][{j}]") for j, x in enumerate(row)] for i, row in enumerate(matrix)]
-        n = len(M)
-        g = len(M[0]) if n else 0
-        if n == 0 or g == 0 or any(len(r) != g for r in M):
-            raise _Fail("M must be a non-empty rectangular matrix")
-        d: list[int] = []
-        Mi = _integer_rows(M, d)  # row i of M is Mi[i] / d[i], d[i] > 0
-        if not isinstance(report, dict):
-            raise _Fail("the report must be an object")
+        rows, Z, d = _integer_matrix(matrix)  # row i of M is rows[i] / d[i], d[i] > 0
+        n, g = Z.nrows(), Z.ncols()
         verdict = report.get("verdict")
         if verdict not in VERDICTS:
             raise _Fail(f"unknown verdict {verdict!r}; expected one of {', '.join(VERDICTS)}")
@@ -227,7 +273,7 @@ def check_report(matrix, report: dict) -> CheckResult:
 
         if verdict == "not-form-closed":
             w = _vector(cert.get("motion"), g, "motion")
-            bad = [i for i, v in enumerate(_products(Mi, w)) if v <= 0]
+            bad = [i for i, v in enumerate(_products(Z, w, "motion")) if v <= 0]
             if bad:
                 raise _Fail(f"M motion is not > 0 in row {bad[0]}")
             if eq:
@@ -239,7 +285,7 @@ def check_report(matrix, report: dict) -> CheckResult:
             bad = [i for i, x in enumerate(lam) if x <= 0]
             if bad:
                 raise _Fail(f"weights are not > 0 (row {bad[0]})")
-            _zero_combination(Mi, d, lam, g)
+            _zero_combination(Z, d, lam)
             basis = cert.get("basis_rows")
             if not isinstance(basis, list) or not all(
                 isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in basis
@@ -247,7 +293,7 @@ def check_report(matrix, report: dict) -> CheckResult:
                 raise _Fail("basis_rows must be a list of row indices of M")
             if len(set(basis)) != g or len(basis) != g:
                 raise _Fail(f"basis_rows must list {g} distinct rows")
-            if not _rank_at_least([Mi[i] for i in basis], g, g):
+            if not _rank_at_least(_matrix([rows[i] for i in basis], g), g):
                 raise _Fail("the basis_rows submatrix is singular")
             if eq != set(range(n)):
                 raise _Fail("every row is an equality row of a form-closed grasp")
@@ -257,11 +303,11 @@ def check_report(matrix, report: dict) -> CheckResult:
             lam = _vector(cert.get("weights"), n, "weights")
             if any(x < 0 for x in lam) or all(x == 0 for x in lam):
                 raise _Fail("weights must be >= 0 and not all zero")
-            _zero_combination(Mi, d, lam, g)
+            _zero_combination(Z, d, lam)
             w = _vector(cert.get("motion"), g, "motion")
             if all(x == 0 for x in w):
                 raise _Fail("motion must be nonzero")
-            Mw = _products(Mi, w)
+            Mw = _products(Z, w, "motion")
             if any(v < 0 for v in Mw):
                 raise _Fail("M motion has a negative entry")
             checked.append("weights >= 0, nonzero, weights^T M = 0: no strict motion (Gordan)")
@@ -274,7 +320,7 @@ def check_report(matrix, report: dict) -> CheckResult:
             checked.append("equality rows = support of weights; motion strict on the others")
             cone = report.get("free_cone")
             if cone is not None:
-                _check_free_cone(Mi, g, cone)
+                _check_free_cone(Z, g, cone)
                 checked.append("free cone: lineality spans ker M; every ray lies in C")
     except _Fail as exc:
         return CheckResult(False, (str(exc),), tuple(checked))
@@ -284,14 +330,21 @@ def check_report(matrix, report: dict) -> CheckResult:
     return CheckResult(True, (), tuple(checked))
 
 
-def _zero_combination(Mi, d, lam, g):
-    s = _left_products(Mi, d, lam, g)
+def _zero_combination(Z, d, lam):
+    s = _left_products(Z, d, lam)
     bad = [j for j, v in enumerate(s) if v != 0]
     if bad:
-        raise _Fail(f"weights^T M is not zero (column {bad[0]}: {echo(s[bad[0]])})")
+        v = s[bad[0]]
+        value = echo(int(v.p)) if v.q == 1 else f"{echo(int(v.p))}/{echo(int(v.q))}"
+        raise _Fail(f"weights^T M is not zero (column {bad[0]}: {value})")
 
 
-def _check_free_cone(Mi, g, cone):
+def _vectors(vectors, g, what):
+    """The integer matrix whose rows are the vectors, each times a positive integer."""
+    return _matrix([_integers(v, f"{what}[{k}]") for k, v in enumerate(vectors)], g)
+
+
+def _check_free_cone(Z, g, cone):
     if not isinstance(cone, dict):
         raise _Fail("free_cone must be an object")
     for key in ("lineality", "rays"):
@@ -299,12 +352,16 @@ def _check_free_cone(Mi, g, cone):
             raise _Fail(f"free_cone.{key} must be a list of vectors")
     lin = [_vector(v, g, f"lineality[{k}]") for k, v in enumerate(cone.get("lineality") or [])]
     rays = [_vector(v, g, f"rays[{k}]") for k, v in enumerate(cone.get("rays") or [])]
-    for k, v in enumerate(lin):
-        if any(x != 0 for x in _products(Mi, v)):
-            raise _Fail(f"lineality[{k}] is not in ker M")
+    L = _vectors(lin, g, "lineality")
+    Zt = Z.transpose()
+    if lin:
+        for k, image in enumerate((L * Zt).tolist()):  # row k: M lin[k], up to a positive factor per row of M
+            if any(x != 0 for x in image):
+                raise _Fail(f"lineality[{k}] is not in ker M")
     # lin in ker M and independent, and rank M >= g - len(lin): then lin spans ker M.
-    if not _rank_at_least(_integer_rows(lin), g, len(lin)) or not _rank_at_least(Mi, g, g - len(lin)):
+    if not _rank_at_least(L, len(lin)) or not _rank_at_least(Z, g - len(lin)):
         raise _Fail("the lineality vectors are not a basis of ker M")
-    for k, r in enumerate(rays):
-        if all(x == 0 for x in r) or any(x < 0 for x in _products(Mi, r)):
-            raise _Fail(f"rays[{k}] is not a nonzero vector of C")
+    if rays:
+        for k, (r, image) in enumerate(zip(rays, (_vectors(rays, g, "rays") * Zt).tolist())):
+            if all(x == 0 for x in r) or any(x < 0 for x in image):
+                raise _Fail(f"rays[{k}] is not a nonzero vector of C")
