@@ -56,8 +56,12 @@ def system_from_model(model, assignments=None) -> ConstraintSystem:
     motions = grasp.object.motions
     disp = displacement_symbols(motions)
     joints = [j for f in grasp.hand.fingers for j in f.joints]
-    dj = {j.symbol: sympy.Symbol(f"_d_{j.name}", real=True) for j in joints}
-    rep = {}
+    # the variables, named after the motions and the joints: the displacements are renamed in the same
+    # (simultaneous) substitution that puts in the configuration's values, one pass over each function
+    final = {m: sympy.Symbol(m, real=True) for m in motions} | {j.name: sympy.Symbol(j.name, real=True)
+                                                                for j in joints}
+    dj = {j.symbol: final[j.name] for j in joints}
+    rep = {disp[m]: final[m] for m in motions}
     for s, v in vals.items():
         if s in dj:
             continue
@@ -71,12 +75,15 @@ def system_from_model(model, assignments=None) -> ConstraintSystem:
             c, si = _cs(v)
             rep[sympy.cos(j.symbol)] = c * sympy.cos(d) - si * sympy.sin(d)
             rep[sympy.sin(j.symbol)] = si * sympy.cos(d) + c * sympy.sin(d)
+            rep[j.symbol] = getattr(v, "expr", v) + d  # outside cos and sin (a member's position)
         else:
             rep[j.symbol] = v + d
 
     def at_w(e):
-        e = sympy.expand_trig(e) if e.has(sympy.sin, sympy.cos) else e
-        return e.xreplace(rep)
+        # cos and sin of sums (a phalanx at theta_1 + theta_2) expanded to those of single symbols, which
+        # ``rep`` replaces; only the trigonometric nodes are rewritten (expand_trig of the whole tree is slow)
+        trig = {f: sympy.expand_trig(f) for f in e.atoms(sympy.sin, sympy.cos) if not f.args[0].is_Symbol}
+        return (e.xreplace(trig) if trig else e).xreplace(rep)
 
     names, phis, relative = [], [], []
     for c in grasp.pairings:
@@ -108,7 +115,7 @@ def system_from_model(model, assignments=None) -> ConstraintSystem:
             if q is not None and u.relative_to is not None:
                 q2 = position(u.relative_to)
                 q = None if q2 is None else q - q2
-            if q is None or sympy.expand(q - q.xreplace({d: 0 for d in dj.values()})) == 0:
+            if q is None or sympy.expand(q - q.xreplace({d: 0 for d in final.values()})) == 0:
                 continue  # dropped from K too (unidirectional_matrix): no joint motion reaches it
             names.append(f"unidirectional {u.name}")
             phis.append(u.direction * q)
@@ -119,11 +126,10 @@ def system_from_model(model, assignments=None) -> ConstraintSystem:
                 names += [f"locked {n} (+)", f"locked {n} (-)"]
                 phis += [q, -q]
                 relative += [True, True]
-    variables = [disp[m] for m in motions] + [dj[j.symbol] for j in joints]
-    rename = {v: sympy.Symbol(m, real=True) for v, m in zip(variables, list(motions) + [j.name for j in joints])}
-    phis = [sympy.sympify(p).xreplace(rename) for p in phis]
+    variables = [final[m] for m in motions] + [final[j.name] for j in joints]
+    phis = [sympy.sympify(p) for p in phis]
     system = ConstraintSystem(
-        variables=tuple(rename[v] for v in variables), constraints=tuple(phis), at=(sympy.Integer(0),) * len(variables),
+        variables=tuple(variables), constraints=tuple(phis), at=(sympy.Integer(0),) * len(variables),
         names=tuple(names), name=model.name, source=model.source,
         notes=("variables are displacements from the model's configuration (w0 = 0): the object rotated about the "
                "palm origin then translated, each joint from its value",),
