@@ -247,7 +247,9 @@ def _cyclotomic_zero(e, N: int) -> bool | None:
     ``sqrt(p)`` when ``p = 1 (mod 4)`` and ``i sqrt(p)`` when ``p = 3 (mod 4)``
     (Gauss's sign theorem). It raises :class:`SignUndecidable`
     when the divisor is exactly 0 (e is then undefined). Cost: a few products
-    of polynomials of degree < phi(N) per node of e.
+    of polynomials of degree < phi(N) per node of e, whose coefficients are
+    kept under :data:`MAX_ZERO_TEST_BITS` bits (a larger one is out of scope:
+    ``((c - 1/2)**1000 + 1/3)**1000`` would take minutes).
     """
     phi = fmpq_poly(list(fmpz_poly.cyclotomic(N).coeffs()))
     memo: dict = {}
@@ -261,16 +263,24 @@ def _cyclotomic_zero(e, N: int) -> bool | None:
         g, s, _ = r.xgcd(phi)  # s r + t phi = g, a nonzero constant (phi irreducible, r != 0 mod phi)
         return (s / g.coeffs()[0]) % phi
 
+    def bits(r) -> int:
+        return r.numer().height_bits() + r.denom().bit_length()
+
+    def product(a, b):  # coefficients of more than MAX_ZERO_TEST_BITS bits: out of scope, never computed
+        if bits(a) + bits(b) + N.bit_length() > MAX_ZERO_TEST_BITS:
+            raise _OutOfScope
+        return (a * b) % phi
+
     def power(b, n: int):
         if n < 0:
             b, n = inverse(b), -n
         r = fmpq_poly([1])
         while n:  # square and multiply, reduced at every step
             if n & 1:
-                r = (r * b) % phi
+                r = product(r, b)
             n >>= 1
             if n:
-                b = (b * b) % phi
+                b = product(b, b)
         return r
 
     def square_root(m: int):
@@ -305,7 +315,7 @@ def _cyclotomic_zero(e, N: int) -> bool | None:
         elif x.is_Mul:
             r = fmpq_poly([1])
             for a in x.args:
-                r = (r * image(a)) % phi
+                r = product(r, image(a))
         elif x.is_Pow and x.exp.is_Integer:
             r = power(image(x.base), int(x.exp))
         elif isinstance(x, _TRIG):
@@ -460,7 +470,7 @@ def _algebraic_sign(e) -> tuple[int | None, str]:
     """The proved sign of an algebraic number of degree <= MAX_ALGEBRAIC_DEGREE, or (None, why not).
 
     A cyclotomic number (:func:`_cyclotomic_zero`) is proved 0 or nonzero
-    exactly. Any covered number (roots too) is then enclosed by Arb balls up to
+    exactly (while its coefficients stay under MAX_ZERO_TEST_BITS bits). Any covered number (roots too) is then enclosed by Arb balls up to
     ``2 k + 64`` bits (k from :func:`_separation_bits`, at most
     :data:`MAX_ZERO_TEST_BITS`): a ball excluding 0 proves the sign, a finite
     ball within ``2^-k`` of 0 proves e = 0. A finite ball also proves e
@@ -474,11 +484,12 @@ def _algebraic_sign(e) -> tuple[int | None, str]:
         return None, f"algebraic of degree up to {d:,}, over symclosure.limits.MAX_ALGEBRAIC_DEGREE = " \
                      f"{limits.MAX_ALGEBRAIC_DEGREE}"
     N = _cyclotomic_order(e)
-    nonzero = N is not None and not _cyclotomic_zero(e, N)
-    if N is not None and not nonzero:
+    zero = None if N is None else _cyclotomic_zero(e, N)  # None: not decided by the reduction
+    if zero:
         return 0, ""
+    nonzero = zero is False
     k = _separation_bits(e, d)
-    why = "nonzero" if nonzero else "algebraic, outside the forms the zero test covers"
+    why = "nonzero" if nonzero else f"algebraic of degree up to {d:,}"
     if k is not None and k > MAX_ZERO_TEST_BITS:
         why, k = (f"{why}; its separation bound 2^-{k:,} is beyond symclosure.exact.sign.MAX_ZERO_TEST_BITS = "
                   f"{MAX_ZERO_TEST_BITS:,}"), None

@@ -133,3 +133,14 @@ def test_degree_bound_counts_each_root_once_and_uses_the_real_subfield():
     assert degree_bound(sympy.Mul(r, sympy.cos(pi / 7), evaluate=False) + r) <= 2 * 6
     assert degree_bound(sympy.cos(2 * pi / 7)) == 6
     assert degree_bound(sympy.I + sympy.sqrt(2)) == 4  # I is zeta_4: the degree is not 2
+
+
+def test_coefficient_growth_in_the_reduction_is_bounded():
+    c = sympy.cos(2 * pi / 61)
+    q = sympy.Rational(1, 3)
+    small = sympy.Add(((c - q) ** 100 + q) ** 100, -(((c - q) ** 100 + q) ** 100), evaluate=False)
+    assert oracle._cyclotomic_zero(small, 244) is True
+    huge = sympy.Add(((c - q) ** 1000 + q) ** 1000, -(((c - q) ** 1000 + q) ** 1000), evaluate=False)
+    assert oracle._cyclotomic_zero(huge, 244) is None  # coefficients beyond MAX_ZERO_TEST_BITS: not computed
+    s, why = oracle._algebraic_sign(huge)
+    assert s is None and "nonzero" not in why and "MAX_ZERO_TEST_BITS" in why
