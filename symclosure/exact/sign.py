@@ -203,13 +203,17 @@ def degree_bound(e) -> int | None:
         if N > limits.MAX_ALGEBRAIC_DEGREE ** 2:  # then phi(N) > 7,000: far beyond any limit, no factoring
             return N
     roots = set()
-    for node in sympy.preorder_traversal(e.xreplace({f: sympy.Dummy() for f in trig})):
-        if node.is_Rational or node.is_Add or node.is_Mul or node is sympy.I or isinstance(node, sympy.Dummy):
+    stack = [e]  # the tree as it is (no re-evaluation), not inside the trigonometric atoms
+    while stack:
+        node = stack.pop()
+        if node.is_Rational or node is sympy.I or node in trig:
             continue
-        if node.is_Pow and node.exp.is_Integer:
+        if node.is_Add or node.is_Mul or (node.is_Pow and node.exp.is_Integer):
+            stack.extend(node.args)
             continue
         if node.is_Pow and node.exp.is_Rational:
             roots.add(node)
+            stack.append(node.base)
             continue
         return None  # pi or E alone, exp, log, a non-integer power, ...
 
@@ -434,7 +438,8 @@ def _height(e, D: int, memo: dict) -> _Height:
         if p < 0:
             u = max(x.U, arb(1))
             x, p = _Height(x.dbound * u ** (D - 1), None, u**D), -p
-        h = _Height(x.U**p, None if x.d is None else x.d**p, x.dbound**p)
+        exact = x.d is not None and x.d.bit_length() * p <= MAX_ZERO_TEST_BITS  # else only its bound (no huge int)
+        h = _Height(x.U**p, x.d**p if exact else None, x.dbound**p)
     elif isinstance(e, (sympy.cos, sympy.sin)) and interval.pi_multiple(e.args[0]) is not None:
         h = _Height(2, 2)
     elif isinstance(e, (sympy.tan, sympy.cot)) and interval.pi_multiple(e.args[0]) is not None:

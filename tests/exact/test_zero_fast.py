@@ -144,3 +144,10 @@ def test_coefficient_growth_in_the_reduction_is_bounded():
     assert oracle._cyclotomic_zero(huge, 244) is None  # coefficients beyond MAX_ZERO_TEST_BITS: not computed
     s, why = oracle._algebraic_sign(huge)
     assert s is None and "nonzero" not in why and "MAX_ZERO_TEST_BITS" in why
+
+
+def test_degree_bound_reads_the_tree_as_it_is():
+    # an unevaluated x - x: re-evaluating it (xreplace) would drop the cube root and undercount the degree
+    # of the field that the height bounds of its sub-expressions need
+    x = (sympy.cos(2 * pi / 61) + sympy.cbrt(2) - sympy.Rational(1, 3)) ** 7
+    assert degree_bound(sympy.Add(x, -x, evaluate=False)) == 180
