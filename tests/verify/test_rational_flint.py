@@ -196,3 +196,26 @@ def test_a_form_closed_report_with_decimal_entries_is_checked_and_forgeries_refu
     rows2[-1] = [-sum(l * r[j] for l, r in zip(lam, rows2[:-1])) for j in range(g)]
     M2 = [[str(x) for x in r] for r in rows2]
     assert check_report(M2, _form_closed(weights, basis)).problems == ("the basis_rows submatrix is singular",)
+
+
+# --- the free cone: non-list fields, and the size limit names the vector -------------------------------------------
+
+
+@pytest.mark.parametrize("key, value", [("rays", "x"), ("rays", {"a": 1}), ("lineality", 5), ("lineality", {"a": 1})])
+def test_a_free_cone_field_that_is_not_a_list_is_refused(key, value):
+    report = _undetermined(["1", "0", "0"], ["0", "1", "1"], [1, 2], [["0", "1", "1"]], [["1", "0", "0"]])
+    report["free_cone"][key] = value
+    assert check_report(_m(SLAB), report).problems == (f"free_cone.{key} must be a list of vectors",)
+
+
+@pytest.mark.parametrize("key", ["lineality", "rays"])
+def test_the_size_limit_names_the_free_cone_vector(monkeypatch, key):
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 100)
+    lin, rays = [["0", "1", "1"]], [["1", "0", "0"]]
+    big = ["0", f"1/{10**20 + 39}", f"1/{10**21 + 117}"] if key == "lineality" else [f"1/{10**20 + 39}", "0", "0"]
+    if key == "lineality":
+        lin = [big]
+    else:
+        rays = [rays[0], ["2", "0", "0"], [big[0], f"1/{10**21 + 117}", f"-1/{10**21 + 117}"]]
+    problem = check_report(_m(SLAB), _undetermined(["1", "0", "0"], ["0", "1", "1"], [1, 2], lin, rays)).problems[0]
+    assert problem.startswith(f"{key}[{0 if key == 'lineality' else 2}]: a common denominator of ")
