@@ -43,6 +43,7 @@ __all__ = [
     "check_smooth",
     "check_table",
     "exact_value",
+    "path_series",
     "positive_step",
     "system_from_text",
     "taylor2",
@@ -400,6 +401,110 @@ def _function(e, index, values, memo):
             for k, x in _outer(ga, jets[b][1], scale).items():
                 h[k] = h[k] + x if k in h else x
     return _num(f0), {k: _num(x) for k, x in g.items()}, {k: _num(x) for k, x in h.items()}
+
+
+# -- exact Taylor coefficients along a path (escape paths of order 2) --------------------------------
+def path_series(expr, variables, point, velocity, acceleration, order: int):
+    r"""The Taylor coefficients :math:`c_0, \dots, c_N` of :math:`\varphi(w_0 + t v + \tfrac{t^2}{2} a)` in t, exactly.
+
+    Truncated power series are propagated through the expression tree: sums and
+    products (Cauchy product), and the recurrences of :math:`u^r` (J. C. P. Miller's
+    :math:`n u_0 w_n = \sum_{k=1}^{n} ((r + 1) k - n)\, u_k w_{n-k}`), :math:`e^u`, :math:`\log u`,
+    :math:`\sin u` and :math:`\cos u`, all from :math:`w' = F'(u)\, u'`. The numbers are
+    those of differentiating the composed function N times at t = 0 and dividing by
+    :math:`k!`. None for any other node, or where a coefficient is undefined
+    (a power of a base that is 0 at t = 0): the caller then differentiates as before.
+
+    >>> x, y = sympy.symbols("x y", real=True)
+    >>> path_series(sympy.sqrt(1 + x) - 1 - y, (x, y), (0, 0), (2, 1), (0, 0), 3)
+    [0, 0, -1/2, 1/2]
+    """
+    n = int(order)
+    start = {}
+    for var, x0, vj, aj in zip(variables, point, velocity, acceleration):
+        c = [sympy.sympify(x0), sympy.sympify(vj), sympy.sympify(aj) / 2] + [sympy.Integer(0)] * (n - 2)
+        start[var] = c[: n + 1]
+    return _series(sympy.sympify(expr), start, n, {})
+
+
+def _series(e, start, n, memo):
+    got = memo.get(e)
+    if got is not None:
+        return got
+    zero = sympy.Integer(0)
+    if e in start:
+        out = start[e]
+    elif not (e.free_symbols & start.keys()):
+        out = [e] + [zero] * n
+    elif e.is_Add or e.is_Mul:
+        out = None
+        for a in e.args:
+            s = _series(a, start, n, memo)
+            if s is None:
+                return None
+            if out is None:
+                out = s
+            elif e.is_Add:
+                out = [_num(p + q) for p, q in zip(out, s)]
+            else:
+                out = _cauchy(out, s, n)
+    elif e.is_Pow and not (e.exp.free_symbols & start.keys()):
+        u = _series(e.base, start, n, memo)
+        out = None if u is None else _power(u, e.exp, n)
+    elif isinstance(e, (sympy.exp, sympy.log, sympy.sin, sympy.cos)) and len(e.args) == 1:
+        u = _series(e.args[0], start, n, memo)
+        out = None if u is None else _elementary(type(e), u, n)
+    else:
+        out = None
+    if out is not None:
+        memo[e] = out
+    return out
+
+
+def _cauchy(p, q, n):
+    return [_num(sum((p[k] * q[m - k] for k in range(m + 1) if p[k] != 0 and q[m - k] != 0), sympy.Integer(0)))
+            for m in range(n + 1)]
+
+
+def _power(u, r, n):
+    """Series of u**r (Miller's recurrence); repeated products for a positive integer power of a base 0 at t = 0."""
+    u0 = u[0]
+    if u0 == 0:
+        if not (r.is_Integer and r > 0):
+            return None
+        out = [sympy.Integer(1)] + [sympy.Integer(0)] * n
+        for _ in range(int(r)):
+            out = _cauchy(out, u, n)
+        return out
+    w = [_num(u0**r)]
+    if not _defined(w[0]):
+        return None
+    for m in range(1, n + 1):
+        acc = sum(((r + 1) * k - m) * u[k] * w[m - k] for k in range(1, m + 1) if u[k] != 0)
+        w.append(_num(acc / (m * u0)))
+    return w
+
+
+def _elementary(f, u, n):
+    """Series of exp, log, sin or cos of u, from w' = F'(u) u'."""
+    u0 = u[0]
+    if f is sympy.exp:
+        w = [sympy.exp(u0)]
+        for m in range(1, n + 1):
+            w.append(_num(sum(k * u[k] * w[m - k] for k in range(1, m + 1)) / m))
+        return w
+    if f is sympy.log:
+        if u0 == 0:
+            return None
+        w = [sympy.log(u0)]
+        for m in range(1, n + 1):
+            w.append(_num((u[m] - sum(k * w[k] * u[m - k] for k in range(1, m)) / m) / u0))
+        return w
+    s, c = [sympy.sin(u0)], [sympy.cos(u0)]
+    for m in range(1, n + 1):
+        s.append(_num(sum(k * u[k] * c[m - k] for k in range(1, m + 1)) / m))
+        c.append(_num(-sum(k * u[k] * s[m - k] for k in range(1, m + 1)) / m))
+    return s if f is sympy.sin else c
 
 
 def _tidy_function(e) -> sympy.Expr:

@@ -59,7 +59,7 @@ import sympy
 from symclosure import limits
 from symclosure.core.certificate import Certification, Undecided, Verdict
 from symclosure.core.dispatch import certify
-from symclosure.order2.constraints import ConstraintSystem, as_expr, check_smooth
+from symclosure.order2.constraints import ConstraintSystem, as_expr, check_smooth, path_series
 from symclosure.order2.systemfile import load_system
 from symclosure.exact.parse import clip
 from symclosure.exact.sign import SignUndecidable, sign, tidy, vanishes_identically
@@ -327,17 +327,25 @@ class SecondOrderResult:
 
 
 # -- escapes ---------------------------------------------------------------------------
-def _taylor(phi, system: ConstraintSystem, v, a, order: int) -> tuple[list, sympy.Expr]:
-    """Taylor coefficients c_1..c_order of phi(w0 + t v + t^2/2 a), and the composed function."""
+def _taylor(phi, system: ConstraintSystem, v, a, order: int) -> tuple[list, object]:
+    """Taylor coefficients c_1..c_order of phi(w0 + t v + t^2/2 a), and a function giving the composed function.
+
+    By power series (:func:`~symclosure.order2.constraints.path_series`); where those are not
+    defined, by differentiating the composed function.
+    """
     sub = {x: as_expr(x0) + _T * as_expr(vj) + _T**2 / 2 * as_expr(aj)
            for x, x0, vj, aj in zip(system.variables, system.at, v, a)}
+    series = path_series(phi, system.variables, [as_expr(x) for x in system.at], [as_expr(x) for x in v],
+                         [as_expr(x) for x in a], order)
+    if series is not None:
+        return [tidy(c) for c in series[1:]], lambda: phi.xreplace(sub)
     f = phi.xreplace(sub)
     coeffs, d, fact = [], f, 1
     for k in range(1, order + 1):
         d = sympy.diff(d, _T)
         fact *= k
         coeffs.append(tidy(d.xreplace({_T: 0}) / fact))
-    return coeffs, f
+    return coeffs, lambda: f
 
 
 def _path_leading(system: ConstraintSystem, v, a, order: int):
@@ -349,7 +357,7 @@ def _path_leading(system: ConstraintSystem, v, a, order: int):
         coeffs, f = _taylor(phi, system, v, a, order)
         first = next(((k + 1, c) for k, c in enumerate(coeffs) if sign(c) != 0), None)
         if first is None:
-            if not vanishes_identically(f):
+            if not vanishes_identically(f()):
                 path = f"w0 + t {_vec(v)}" + ("" if all(as_expr(x) == 0 for x in a) else f" + t^2/2 {_vec(a)}")
                 return None, (f"along {path}, {name} has Taylor coefficients 0 up to order {order} but does not "
                               "cancel exactly to 0, so it is not claimed to vanish identically")
