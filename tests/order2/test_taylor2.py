@@ -10,7 +10,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from symclosure.order2.constraints import ConstraintSystem, system_from_text, taylor2
+from symclosure.order2.constraints import ConstraintSystem, path_series, system_from_text, taylor2
 
 x, y, z = sympy.symbols("x y z", real=True)
 V = (x, y, z)
@@ -26,7 +26,8 @@ def _expected(e, point):
 
 
 def _same(a, b) -> bool:
-    return sympy.simplify(sympy.expand(a - b)) == 0
+    d = sympy.expand(a - b)
+    return d == 0 or sympy.simplify(d) == 0
 
 
 def _check(e, point):
@@ -118,3 +119,26 @@ def test_random_smooth_expressions(e, p):
     if not (e.free_symbols & set(V)):
         return  # a constant: nothing to differentiate (checked by the cases above)
     _check(e, p)
+
+
+def test_path_series_are_the_taylor_coefficients_of_the_composed_function():
+    t = sympy.Symbol("t", real=True)
+    cases = [EXPRESSIONS[0]] + EXPRESSIONS[2:4] + EXPRESSIONS[6:9] + [sympy.cos(sympy.pi / 6 + x) * sympy.exp(-y) + z**4]
+    paths = [((0, 0, 0), (1, 2, -1), (3, 0, 1)), ((1, half, 0), (0, 1, sympy.sqrt(2)), (0, 0, 0))]
+    for e in cases:
+        for p, v, a in paths:
+            got = path_series(e, V, p, v, a, 4)
+            assert got is not None, e
+            d = e.xreplace({X: x0 + t * vj + t**2 / 2 * aj for X, x0, vj, aj in zip(V, p, v, a)})
+            for k in range(5):
+                assert _same(got[k], d.xreplace({t: 0}) / sympy.factorial(k)), (e, p, k)
+                d = sympy.diff(d, t)
+
+
+def test_a_path_series_that_is_not_defined_is_none():
+    # sqrt of a base that is 0 at t = 0, log(0), an unsupported node: the caller differentiates instead
+    assert path_series(sympy.sqrt(x**2 + y**2), V, (0, 0, 0), (1, 0, 0), (0, 0, 0), 4) is None
+    assert path_series(sympy.log(x), V, (0, 0, 0), (1, 0, 0), (0, 0, 0), 4) is None
+    assert path_series(sympy.atan(x), V, (0, 0, 0), (1, 0, 0), (0, 0, 0), 4) is None
+    # a positive integer power of a base that is 0 at t = 0 is a product
+    assert path_series((x - y) ** 3, V, (0, 0, 0), (1, 0, 0), (0, 2, 0), 4) == [0, 0, 0, 1, -3]
