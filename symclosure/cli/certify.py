@@ -75,7 +75,7 @@ def load_model(path, at, assignments: dict | None = None):
     text = read_text(path, "a TOML model file")
     digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
     model = loads(text, str(path))
-    given = parse_assignments(at, "--at") if assignments is None else dict(assignments)
+    given = parse_assignments(at, f"{path}: --at") if assignments is None else dict(assignments)
     configuration = {k: _exact_text(v) for k, v in model.configuration_with(given).items()}
     _log.info("derive M (eq. 34) of %s at %s", model.name,
               ", ".join(f"{k} = {v}" for k, v in configuration.items()) or "no coordinates")

@@ -800,7 +800,7 @@ def derive_command(args) -> int:
     from symclosure.model.modelfile import load, parse_assignments
 
     model = load(args.model)
-    at = parse_assignments(args.at, "--at")
+    at = parse_assignments(args.at, f"{args.model}: --at")
     write_derivation(args.output, model, at, args.fragment)
     print(f"wrote {args.output}")
     return 0

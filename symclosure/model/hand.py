@@ -36,6 +36,7 @@ from typing import Mapping
 import sympy
 
 from symclosure.errors import InputError
+from symclosure.exact.parse import clip
 from symclosure.model.contacts import Contact
 from symclosure.model.evaluate import CompiledMatrix
 from symclosure.model.fingers import Finger, distinct_items, finger_jacobian, phalanx_frames, phalanx_point
@@ -341,7 +342,7 @@ class GraspMatrix:
         for s in self.angles + self.coordinates:
             if str(s) == name:
                 return s
-        raise InputError(f"configuration: unknown coordinate {name!r}; expected one of "
+        raise InputError(f"configuration: unknown coordinate {clip(name)}; expected one of "
                          f"{', '.join(str(s) for s in self.angles + self.coordinates)}")
 
     def values(self, configuration: Mapping) -> dict:

@@ -328,21 +328,18 @@ def test_a_missing_model_file(tmp_path, command):
     _assert_refusal(COMMANDS[command](f, tmp_path), f)
 
 
-# parse_assignments names what its caller passes as ``where``: these two callers pass "--at", not "FILE: --at"
-_CERTIFY = "symclosure/cli/certify.py (load_model: parse_assignments(at, f'{path}: --at'))"
-_DERIVE = "symclosure/latex/document.py (derive_command: parse_assignments(args.at, f'{args.model}: --at'))"
-_SYMBOL = "symclosure/model/hand.py (GraspMatrix.symbol echoes an unknown coordinate's name unclipped)"
+# parse_assignments names what its caller passes as ``where``: every command passes "FILE: --at"
 
 
 @pytest.mark.parametrize("command, at", [
     ("certify", "q=1"), ("certify", "x_1=foo"),
-    pytest.param("certify", "x_1", marks=_owner(_CERTIFY)),
+    ("certify", "x_1"),
     ("show", "q=1"), ("show", "x_1=foo"), ("show", "x_1"), ("show", "x_1=1,x_1=2"),
     ("show", "x" * 100_000), ("show", "x" * 100_000 + "=1," + "x" * 100_000 + "=2"),
-    pytest.param("show", "q" * 100_000 + "=1", marks=_owner(_SYMBOL)), ("forces", "q" * 100_000 + "=1"),
+    ("show", "q" * 100_000 + "=1"), ("forces", "q" * 100_000 + "=1"),
     ("forces", "q=1"), ("forces", "x_1=foo"), ("forces", "x_1"), ("forces", "x_1=I"), ("forces", "psi_z=30"),
     ("derive", "q=1"), ("derive", "x_1=foo"),
-    pytest.param("derive", "x_1", marks=_owner(_DERIVE)),
+    ("derive", "x_1"),
     ("plot", "q=1"), ("plot", "x_1=foo"), ("plot", "x_1"),
 ])
 def test_a_bad_configuration_of_a_model(tmp_path, command, at):
