@@ -174,10 +174,10 @@ def run(sizes, seed: int, reference: bool) -> None:
             if reference:
                 ok, tr = _time(reference_check, S, report)
                 assert ok and not reference_check(S, bad), name
-                ref = f"{tr:11.2f}  {tr / tv:5.1f}x"
+                ref = f"{tr:11.3f}  {tr / tv:5.1f}x"
             else:
                 ref = f"{'(skipped)':>11s}"
-            print(f"{name:31s} {g:3d}x{n:<5d} {kind.value:16s} {tc:9.2f} {tv:8.2f}  {ref}", flush=True)
+            print(f"{name:31s} {g:3d}x{n:<5d} {kind.value:16s} {tc:9.3f} {tv:8.3f}  {ref}", flush=True)
 
 
 def _size(text: str):

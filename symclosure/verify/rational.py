@@ -37,6 +37,7 @@ True
 from __future__ import annotations
 
 import math
+import operator
 import re
 import sys
 from decimal import Decimal
@@ -185,9 +186,11 @@ def _matrix(rows, ncols):
     return flint.fmpz_mat(len(rows), ncols, [x for r in rows for x in r])
 
 
-def _products(Z, v, what):
-    """M v up to one positive factor per row (signs and zeros exact); Z = integer rows of M."""
-    return (Z * _matrix([[x] for x in _integers(v, what)], 1)).entries()
+def _products(rows, v, what):
+    """M v up to one positive factor per row (signs and zeros exact); rows = integer rows of M.
+    In Python's integers: for one vector that is faster than converting M to FLINT."""
+    w = _integers(v, what)
+    return [sum(map(operator.mul, row, w)) for row in rows]
 
 
 def _left_products(Z, d, lam):
@@ -211,7 +214,7 @@ def _rank_at_least(Z, k):
 
 
 def _integer_matrix(matrix):
-    """(rows, Z, d): row i of M is rows[i] / d[i] with d[i] > 0, and Z = fmpz_mat(rows)."""
+    """(rows, d): row i of M is rows[i] / d[i], with d[i] > 0."""
     rows, d, bits = [], [], 0
     for i, row in enumerate(matrix):
         ints, m = _clear([_ratio(x, f"M[{i}][{j}]") for j, x in enumerate(row)], f"M[{i}]", bits)
@@ -222,7 +225,7 @@ def _integer_matrix(matrix):
     g = len(rows[0]) if n else 0
     if n == 0 or g == 0 or any(len(r) != g for r in rows):
         raise _Fail("M must be a non-empty rectangular matrix")
-    return rows, _matrix(rows, g), d
+    return rows, d
 
 
 def check_report(matrix, report: dict) -> CheckResult:
@@ -255,8 +258,8 @@ def check_report(matrix, report: dict) -> CheckResult:
         return check_irrational_report(matrix, report)
     checked: list[str] = []
     try:
-        rows, Z, d = _integer_matrix(matrix)  # row i of M is rows[i] / d[i], d[i] > 0
-        n, g = Z.nrows(), Z.ncols()
+        rows, d = _integer_matrix(matrix)  # row i of M is rows[i] / d[i], d[i] > 0
+        n, g = len(rows), len(rows[0])
         verdict = report.get("verdict")
         if verdict not in VERDICTS:
             raise _Fail(f"unknown verdict {verdict!r}; expected one of {', '.join(VERDICTS)}")
@@ -273,7 +276,7 @@ def check_report(matrix, report: dict) -> CheckResult:
 
         if verdict == "not-form-closed":
             w = _vector(cert.get("motion"), g, "motion")
-            bad = [i for i, v in enumerate(_products(Z, w, "motion")) if v <= 0]
+            bad = [i for i, v in enumerate(_products(rows, w, "motion")) if v <= 0]
             if bad:
                 raise _Fail(f"M motion is not > 0 in row {bad[0]}")
             if eq:
@@ -285,7 +288,7 @@ def check_report(matrix, report: dict) -> CheckResult:
             bad = [i for i, x in enumerate(lam) if x <= 0]
             if bad:
                 raise _Fail(f"weights are not > 0 (row {bad[0]})")
-            _zero_combination(Z, d, lam)
+            _zero_combination(_matrix(rows, g), d, lam)
             basis = cert.get("basis_rows")
             if not isinstance(basis, list) or not all(
                 isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in basis
@@ -303,11 +306,12 @@ def check_report(matrix, report: dict) -> CheckResult:
             lam = _vector(cert.get("weights"), n, "weights")
             if any(x < 0 for x in lam) or all(x == 0 for x in lam):
                 raise _Fail("weights must be >= 0 and not all zero")
+            Z = _matrix(rows, g)
             _zero_combination(Z, d, lam)
             w = _vector(cert.get("motion"), g, "motion")
             if all(x == 0 for x in w):
                 raise _Fail("motion must be nonzero")
-            Mw = _products(Z, w, "motion")
+            Mw = _products(rows, w, "motion")
             if any(v < 0 for v in Mw):
                 raise _Fail("M motion has a negative entry")
             checked.append("weights >= 0, nonzero, weights^T M = 0: no strict motion (Gordan)")

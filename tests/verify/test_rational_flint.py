@@ -67,8 +67,7 @@ def test_a_long_string_of_other_digits_goes_to_the_general_reader():
 
 def test_every_kind_of_entry_gives_the_same_integers():
     M = [[Fraction(1, 2), 3, "-5/4", Decimal("0.25")]]
-    rows, Z, d = rational._integer_matrix(M)
-    assert rows == [[2, 12, -5, 1]] and d == [4] and Z == flint.fmpz_mat([[2, 12, -5, 1]])
+    assert rational._integer_matrix(M) == ([[2, 12, -5, 1]], [4])
 
 
 # --- ranks: modular lower bounds, and FLINT's exact rank where they fail ----------------------------------------
