@@ -16,7 +16,8 @@ Both must accept each genuine report and refuse it once one weight or the motion
 
 Run:  .venv/bin/python benchmarks/bench_verify.py [--sizes 60x100 200x300] [--seed 1] [--no-reference]
 
-Timings are from one run on a shared machine: compare ratios, not absolute figures.
+Timings are from one run on a shared machine: compare ratios, not absolute figures (the ratio is
+of CPU times, which vary less than wall times when other processes share the cores).
 Nothing here is a pass/fail test.
 """
 
@@ -152,32 +153,33 @@ def _tampered(report):
 
 
 def _time(fn, *args):
-    t = time.perf_counter()
+    """(result, wall seconds, CPU seconds of this process): on a shared machine the CPU time varies less."""
+    t, c = time.perf_counter(), time.process_time()
     out = fn(*args)
-    return out, time.perf_counter() - t
+    return out, time.perf_counter() - t, time.process_time() - c
 
 
 def run(sizes, seed: int, reference: bool) -> None:
     sys.set_int_max_str_digits(0)  # the reference's Fraction(str) reads weights of 5,000 digits and more
     rng = random.Random(seed)
-    print("system                          g x n     verdict           certify s  check s   reference s  ratio")
+    print("system                          g x n     certify s   check s (cpu)     reference s (cpu)  cpu ratio")
     for g, n in sizes:
         for name, kind, M in _systems(g, n, rng):
-            result, tc = _time(certify, M)
+            result, tc, _ = _time(certify, M)
             assert result.verdict is kind, (name, result.verdict)
             report = result.to_json()
             S = [[str(x) for x in row] for row in M]
-            check, tv = _time(check_report, S, report)
+            check, tv, cv = _time(check_report, S, report)
             assert check.ok, check.problems
             bad = _tampered(report)
             assert not check_report(S, bad).ok, name
             if reference:
-                ok, tr = _time(reference_check, S, report)
+                ok, tr, cr = _time(reference_check, S, report)
                 assert ok and not reference_check(S, bad), name
-                ref = f"{tr:11.3f}  {tr / tv:5.1f}x"
+                ref = f"{tr:8.3f} ({cr:7.3f})  {cr / max(cv, 1e-6):7.1f}x"
             else:
                 ref = f"{'(skipped)':>11s}"
-            print(f"{name:31s} {g:3d}x{n:<5d} {kind.value:16s} {tc:9.3f} {tv:8.3f}  {ref}", flush=True)
+            print(f"{name:31s} {g:3d}x{n:<5d} {tc:9.3f} {tv:8.3f} ({cv:6.3f})  {ref}", flush=True)
 
 
 def _size(text: str):
