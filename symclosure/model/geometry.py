@@ -168,7 +168,7 @@ def _unit(t) -> sympy.Matrix:
 
 
 def _norm(v: sympy.Matrix) -> sympy.Expr:
-    return sympy.sqrt(sympy.expand(v.dot(v)))
+    return sympy.sqrt(v.dot(v))
 
 
 def _polytope_faces(shape):
