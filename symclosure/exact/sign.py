@@ -389,8 +389,9 @@ class _Height:
     __slots__ = ("U", "d", "dbound")
 
     def __init__(self, U, d, dbound=None):
-        self.U, self.d = arb(U).upper(), d
+        self.U = arb(U).upper()
         self.dbound = arb(d if dbound is None else dbound).upper()
+        self.d = d if d is None or d.bit_length() <= MAX_ZERO_TEST_BITS else None  # a huge one: its bound only
 
 
 def _height(e, D: int, memo: dict) -> _Height:
