@@ -710,6 +710,9 @@ def plot_command(args) -> int:
     if _is_system_file(args.file):
         from symclosure.order2.second_order import system_at
 
+        if getattr(args, "param", None):
+            raise InputError(f"{args.file}: --param applies to hand models with a [parameters] table, not to "
+                             f"constraint systems")
         system = system_at(args.file, args.at)
         paths = plot_system(system, args.output, neighbours=not args.no_neighbours, step=step)
     else:  # a hand model file: M at the configuration (no constraint functions, so no neighbours)
@@ -717,7 +720,7 @@ def plot_command(args) -> int:
         from symclosure.core.dispatch import certify
         from symclosure.model.modelfile import load, parse_assignments
 
-        model = load(args.file)
+        model = load(args.file, parse_assignments(getattr(args, "param", []), f"{args.file}: --param") or None)
         assignments = parse_assignments(args.at, f"{args.file}: --at")
         scene = _naming(args.file, grasp_scene, model, assignments)  # proves the --at values first
         gm = model.matrix

@@ -10,7 +10,7 @@ from decimal import Decimal
 from fractions import Fraction
 
 from symclosure import limits
-from symclosure.cli.options import add_at, add_json, add_place
+from symclosure.cli.options import add_at, add_json, add_param, add_place, parameters
 from symclosure.errors import InputError
 from symclosure.files import read_text
 
@@ -26,6 +26,7 @@ def add_arguments(p) -> None:
     add_at(p, "a hand model or a constraint system", "theta_1_1=30deg")
     add_json(p)
     add_place(p)
+    add_param(p)
     p.add_argument(
         "--method", choices=("auto", "exact"), default="auto",
         help="auto: a float LP proposes, exact code verifies (default); exact: cdd.gmp LPs only",
@@ -62,19 +63,20 @@ def _exact_text(value) -> str:
     return sympy.sstr(value)
 
 
-def load_model(path, at, assignments: dict | None = None):
+def load_model(path, at, assignments: dict | None = None, parameters: dict | None = None):
     """Read a hand model once and derive M: ``(model, configuration, sha256, M, columns, rows)``.
 
     ``configuration`` is the exact configuration used (the file's, updated by
     ``at``, the ``--at`` strings, or by ``assignments``, name -> text, e.g. a
-    report's configuration); ``sha256`` is the digest of the file's bytes.
+    report's configuration); ``parameters`` override the file's ``[parameters]``
+    (``--param``); ``sha256`` is the digest of the file's bytes.
     """
     from symclosure.model.modelfile import loads, parse_assignments
 
     _log.info("load model %s", path)
     text = read_text(path, "a TOML model file")
     digest = hashlib.sha256(text.encode("utf-8")).hexdigest()
-    model = loads(text, str(path))
+    model = loads(text, str(path), parameters)
     given = parse_assignments(at, f"{path}: --at") if assignments is None else dict(assignments)
     configuration = {k: _exact_text(v) for k, v in model.configuration_with(given).items()}
     _log.info("derive M (eq. 34) of %s at %s", model.name,
@@ -99,20 +101,29 @@ def _file_entries(path, fallback):
         return fallback
 
 
-def model_block(path, model, configuration: dict, digest: str) -> dict:
-    """The ``model`` block of a report: what M was derived from.
+def model_block(path, model, configuration: dict, digest: str, parameters: dict | None = None) -> dict:
+    """The ``model`` block of a report: what M was derived from (with the ``--param`` overrides, if any).
 
     Checked by :func:`symclosure.verify.fields.check_model`.
     """
-    return {"name": model.name, "file": str(path), "sha256": digest, "configuration": dict(configuration)}
+    block = {"name": model.name, "file": str(path), "sha256": digest, "configuration": dict(configuration)}
+    if parameters:
+        block["parameters"] = {k: _exact_text(v) for k, v in parameters.items()}
+    return block
 
 
 def run(args) -> int:
+    params = parameters(args, args.file)
+    if params and not str(args.file).lower().endswith(".toml"):
+        raise InputError(f"{args.file}: --param applies to hand models (.toml) with a [parameters] table")
     if args.place:  # hand models: solve the named coordinates so that the contacts touch (model/place.py)
         from symclosure.model.place import place_assignments
 
-        args.at = place_assignments(args.file, args.at, args.place)
-    if is_constraint_system(args.file):  # constraint functions: order 1, then order 2
+        args.at = place_assignments(args.file, args.at, args.place, params)
+    if is_constraint_system(args.file):
+        if params:
+            raise InputError(f"{args.file}: --param applies to hand models with a [parameters] table, not to "
+                             f"constraint systems")  # constraint functions: order 1, then order 2
         from symclosure.order2.second_order import second_order_command
 
         args.order = args.series_order
@@ -128,7 +139,7 @@ def run(args) -> int:
 
     model = None
     if str(args.file).lower().endswith(".toml"):  # a hand model: derive M at the configuration
-        model, configuration, digest, M, columns, rows = load_model(args.file, args.at)
+        model, configuration, digest, M, columns, rows = load_model(args.file, args.at, parameters=params)
         src = MatrixInput(matrix=M, columns=tuple(columns), rows=tuple(rows), title=model.name)
     else:
         if args.at:
@@ -159,7 +170,7 @@ def run(args) -> int:
             second = certify_second_order(system, order=args.series_order)
             _log.info("order 2: %s", getattr(getattr(second, "verdict", None), "value", "undecided"))
             if args.json:
-                print(json.dumps({**second.to_json(), "model": model_block(args.file, model, configuration, digest)},
+                print(json.dumps({**second.to_json(), "model": model_block(args.file, model, configuration, digest, params)},
                                  indent=2))
             else:
                 title = "\n".join([f"{args.file}: {model.name} (order 2 from the model's shapes; variables are "
@@ -177,7 +188,7 @@ def run(args) -> int:
         if entries is not None:
             out["M"] = entries
         if model is not None:
-            out["model"] = model_block(args.file, model, configuration, digest)
+            out["model"] = model_block(args.file, model, configuration, digest, params)
         print(json.dumps(out, indent=2))
     else:
         title = f"{args.file}" + (f": {src.title}" if src.title else "")

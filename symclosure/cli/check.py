@@ -277,12 +277,14 @@ def _compare(a: str, b: str, what: str) -> str | None:
     return f"not provably equal ({why})"
 
 
-def _load_model_at(where, path, conf: dict):
-    """The model at the report's configuration; a refusal names the report as well as the model."""
+def _load_model_at(where, path, block):
+    """The model at the report's configuration and parameters; a refusal names the report as well as the model."""
     from symclosure.cli.certify import load_model
 
+    conf = block["configuration"] if block is not None else {}
+    params = block.get("parameters") if block is not None else None
     try:
-        return load_model(path, [], conf)
+        return load_model(path, [], conf, params)
     except InputError as exc:
         raise type(exc)(f"{where}: re-deriving M from {path} at the report's configuration: {exc}") from None
 
@@ -312,9 +314,8 @@ def check_model(args, report) -> int:
             print(f"{where}: certificate FAILS: {problem}")
             return 1
     embedded = isinstance(report, dict) and "M" in report
-    conf = block["configuration"] if block is not None else {}
     _log.info("re-derive M from %s (derivation code, symclosure.model)", path)
-    model, conf_used, digest, M, columns, rows = _load_model_at(where, path, conf)
+    model, conf_used, digest, M, columns, rows = _load_model_at(where, path, block)
     derived = [[format_number(M[i, j]) for j in range(M.cols)] for i in range(M.rows)]
     at = _at(conf_used)
     _log.info("verify the certificate (symclosure.verify)")
@@ -376,6 +377,8 @@ def _at(conf: dict) -> str:
 
 def _provenance(path, block: dict, digest: str, name: str, verified: str = "M re-derived from") -> None:
     """The model file's digest and name against the report's claim: a WARNING when they are not the report's."""
+    if block.get("parameters"):
+        print(f"  parameters (--param, from the report): {_at(block['parameters'])}")
     if block["sha256"] == digest and block["name"] == name:
         print(f"  model file: sha256 {digest}, as in the report")
         return
@@ -403,8 +406,7 @@ def _check_model_system(args, report) -> int:
         if problem:
             print(f"{where}: certificate FAILS: {problem}")
             return 1
-    conf = block["configuration"] if block is not None else {}
-    model, conf_used, digest, _, _, _ = _load_model_at(where, path, conf)
+    model, conf_used, digest, _, _, _ = _load_model_at(where, path, block)
     _log.info("re-derive the constraint functions from %s (derivation code, symclosure.order2.from_model)", path)
     system = system_from_model(model, conf_used)
     rest = {k: v for k, v in report.items() if k != "model"}

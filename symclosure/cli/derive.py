@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from symclosure.cli.options import add_at
+from symclosure.cli.options import add_at, add_param
 
 HELP = "write the LaTeX derivation of a hand model (J, X, K, P, S, M, verdict)"
 
@@ -11,6 +11,7 @@ def add_arguments(parser) -> None:
     """Arguments of ``symclosure derive MODEL.toml [--at ...] -o OUT.tex [--fragment]``."""
     parser.add_argument("model", metavar="MODEL", help="a model file (.toml)")
     add_at(parser)
+    add_param(parser)
     parser.add_argument("-o", "--output", required=True, metavar="OUT.tex", help="the LaTeX file to write")
     parser.add_argument("--fragment", action="store_true",
                         help="write only the equations (amsmath), for \\input into a paper")

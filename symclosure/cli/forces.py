@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from symclosure.cli.options import add_at, add_place
+from symclosure.cli.options import add_at, add_param, add_place, parameters
 
 HELP = "exact contact forces f = J^-T T^-T t of each driven finger, and ejection"
 
@@ -17,13 +17,14 @@ def add_arguments(parser) -> None:
                              "f1=1,-1/10,-1/10; repeat per finger; default 1,0,...,0")
     parser.add_argument("--finger", metavar="NAME", default=None, help="analyse only this finger")
     add_place(parser)
+    add_param(parser)
 
 
 def run(args) -> int:
     if args.place:  # solve the named coordinates so that the contacts touch (model/place.py)
         from symclosure.model.place import place_assignments
 
-        args.at = place_assignments(args.file, args.at, args.place)
+        args.at = place_assignments(args.file, args.at, args.place, parameters(args, args.file))
     from symclosure.model.commands import forces_command
 
     return forces_command(args)

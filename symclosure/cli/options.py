@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["add_at", "add_json", "add_place"]
+__all__ = ["add_at", "add_json", "add_param", "add_place", "parameters"]
 
 
 def add_at(parser, what: str = "a hand model", example: str = "theta_1_1=30deg, x_1=-1/2") -> None:
@@ -23,3 +23,24 @@ def add_place(parser) -> None:
                         help="hand models with contacts given by geometry: solve for these coordinates (e.g. u_x, "
                              "x_1, or pose: the object's studied motions) so that the contacts depending on them "
                              "touch, exactly; several roots: the nearest to the configuration")
+
+
+def add_param(parser) -> None:
+    """``--param NAME=VALUE`` (repeatable, or comma-separated): override a ``[parameters]`` value of the model."""
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                        help="hand models: override a [parameters] value of the file, exactly (e.g. width=3/2; "
+                             "repeat or separate by commas); the report records it")
+
+
+def parameters(args, path) -> dict | None:
+    """The ``--param`` overrides as name -> exact text, or None when none is given (errors name ``path``).
+
+    >>> from argparse import Namespace
+    >>> parameters(Namespace(param=["w=3/2,r=1"]), "hand.toml"), parameters(Namespace(param=[]), "hand.toml")
+    ({'w': '3/2', 'r': '1'}, None)
+    """
+    if not getattr(args, "param", None):
+        return None
+    from symclosure.model.modelfile import parse_assignments
+
+    return parse_assignments(args.param, f"{path}: --param")

@@ -799,7 +799,7 @@ def derive_command(args) -> int:
     """``symclosure derive``: write the derivation; InputError for bad input (the CLI prints it)."""
     from symclosure.model.modelfile import load, parse_assignments
 
-    model = load(args.model)
+    model = load(args.model, parse_assignments(getattr(args, "param", []), f"{args.model}: --param") or None)
     at = parse_assignments(args.at, f"{args.model}: --at")
     write_derivation(args.output, model, at, args.fragment)
     print(f"wrote {args.output}")

@@ -46,6 +46,11 @@ def _configuration(model: Model, at) -> dict:
     return model.configuration_with(parse_assignments(at, f"{model.path}: --at" if model.path else "--at"))
 
 
+def _parameters(args) -> dict | None:
+    """The ``--param`` overrides of a command (name -> exact text), None when there are none."""
+    return parse_assignments(getattr(args, "param", []), f"{args.file}: --param") or None
+
+
 def _naming(path, exc: InputError) -> InputError:
     """``exc`` with its message naming ``path`` (the configuration errors of :mod:`symclosure.model` do not)."""
     return exc if str(exc).startswith(str(path)) else type(exc)(f"{path}: {exc}")
@@ -117,7 +122,7 @@ def _angle_text(v) -> str:
 
 def show_command(args) -> int:
     """``symclosure show``: print the derived P, J, S, K, palm rows and M, symbolic then at the configuration."""
-    model = load(args.file)
+    model = load(args.file, _parameters(args))
     gm = model.matrix
     out = [f"{args.file}: {model.name}"]
     if model.source:
@@ -310,7 +315,8 @@ def _read_given(model: Model, assignments: dict) -> None:
             raise InputError(f"{where} = {clip(value)}: expected a real number")
 
 
-def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> list[FingerForces]:
+def model_forces(path: str, at=(), torques=(), finger: str | None = None,
+                 parameters: dict | None = None) -> list[FingerForces]:
     r"""Exact contact forces :math:`f = J^{-T}T^{-T}t` of every finger of a model file with a finger drive.
 
     Parameters
@@ -324,6 +330,8 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
         (unit actuator torque, no springs).
     finger : str, optional
         Only this finger.
+    parameters : dict, optional
+        Overrides of the file's ``[parameters]`` (name -> exact value), as ``--param``.
 
     Returns
     -------
@@ -345,7 +353,7 @@ def model_forces(path: str, at=(), torques=(), finger: str | None = None) -> lis
     from symclosure.model.forces import finger_forces
     from symclosure.model.objects import pose_symbols
 
-    model = load(path)
+    model = load(path, parameters)
     hand = model.grasp.hand
     fingers = {f.name: f for f in hand.fingers}
     drives = {d.finger: d for d in hand.transmission.drives}
@@ -415,8 +423,9 @@ def forces_command(args) -> int:
     """
     from symclosure.model.forces import forces_report
 
-    results = model_forces(args.file, args.at, args.torques, args.finger)
-    model = load(args.file)
+    params = _parameters(args)
+    results = model_forces(args.file, args.at, args.torques, args.finger, params)
+    model = load(args.file, params)
     out = [f"{args.file}: {model.name}", f"contact forces {_FORCES_EQ}; f_i < 0: the phalanx would have to pull, "
                                          f"the object is ejected"]
     ejections = []

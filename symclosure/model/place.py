@@ -298,10 +298,11 @@ def _nearest(roots, syms, start, pre: str, what: str, contacts: str) -> dict:
     return roots[best]
 
 
-def place_assignments(path: str, at, place_names) -> list[str]:
+def place_assignments(path: str, at, place_names, parameters: dict | None = None) -> list[str]:
     """``--at`` items with the ``--place`` unknowns solved (the CLI's entry point); a note goes to standard error.
 
-    Returns ``at`` unchanged when ``place_names`` is empty.
+    Returns ``at`` unchanged when ``place_names`` is empty; ``parameters`` override the
+    file's ``[parameters]`` (``--param``).
     """
     if not place_names:
         return list(at or [])
@@ -321,7 +322,7 @@ def place_assignments(path: str, at, place_names) -> list[str]:
             raise InputError(wrong + ", not to constraint systems")
     except tomllib.TOMLDecodeError:
         pass  # the model loader reports the problem with its place
-    model = load(path)
+    model = load(path, parameters)
     p = place(model, place_names, parse_assignments(at, f"{path}: --at"))
     print(f"{path}: {p.text()}", file=sys.stderr)
     return [f"{k}={v}" for k, v in p.assignments.items()]

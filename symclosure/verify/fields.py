@@ -37,7 +37,7 @@ __all__ = ["MAX_CONFIGURATION_ENTRIES", "MAX_PRECISION_BITS", "MODEL_KEYS", "REP
 REPORT_KEYS = frozenset({"verdict", "order", "g", "constraints", "columns", "rows", "certificate", "equality_rows",
                          "free_cone", "path", "method", "precision", "scaling", "notes", "M", "model"})
 #: The keys of a report's ``model`` block (``file`` is optional); any other is refused.
-MODEL_KEYS = frozenset({"name", "file", "sha256", "configuration"})
+MODEL_KEYS = frozenset({"name", "file", "sha256", "configuration", "parameters"})
 #: Most coordinates of an embedded configuration.
 MAX_CONFIGURATION_ENTRIES = 10_000
 _SHA256 = re.compile(r"[0-9a-f]{64}")
@@ -55,7 +55,7 @@ def _text(x) -> bool:
 
 
 def check_model(model) -> str | None:
-    """The first problem with a report's ``model`` block (name, sha256, exact configuration), or None.
+    """The first problem with a report's ``model`` block (name, sha256, exact configuration, parameters), or None.
 
     The block says which model M was derived from; the verifier cannot re-derive
     M (that takes the derivation code: ``symclosure check REPORT --model FILE``).
@@ -81,6 +81,14 @@ def check_model(model) -> str | None:
             return f"model.configuration has the key {echo(name)}; expected a coordinate name (letters, digits, _)"
         if not isinstance(value, str) or not value.strip() or len(value) > MAX_ENTRY_CHARS:
             return f"model.configuration.{name} must be an exact value as a non-empty string (e.g. \"1/2\", \"30deg\")"
+    params = model.get("parameters", {})
+    if not isinstance(params, dict) or len(params) > MAX_CONFIGURATION_ENTRIES:
+        return f"model.parameters must be an object of at most {MAX_CONFIGURATION_ENTRIES:,} parameters"
+    for name, value in params.items():
+        if not _IDENT.fullmatch(name) or len(name) > 200:
+            return f"model.parameters has the key {echo(name)}; expected a parameter name (letters, digits, _)"
+        if not isinstance(value, str) or not value.strip() or len(value) > MAX_ENTRY_CHARS:
+            return f"model.parameters.{name} must be an exact value as a non-empty string (e.g. \"3/2\")"
     return None
 
 
