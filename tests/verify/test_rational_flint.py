@@ -218,3 +218,32 @@ def test_the_size_limit_names_the_free_cone_vector(monkeypatch, key):
         rays = [rays[0], ["2", "0", "0"], [big[0], f"1/{10**21 + 117}", f"-1/{10**21 + 117}"]]
     problem = check_report(_m(SLAB), _undetermined(["1", "0", "0"], ["0", "1", "1"], [1, 2], lin, rays)).problems[0]
     assert problem.startswith(f"{key}[{0 if key == 'lineality' else 2}]: a common denominator of ")
+
+
+# --- the size limit at its boundary, for a vector, for the weights and over three rows -----------------------------
+# kills x__clear__mutmut_1, x__lcm__mutmut_1 (one bit counted before any) and x__integer_matrix__mutmut_16 (only the
+# last row counted).
+
+
+def test_a_motion_at_the_size_limit_is_checked_and_one_bit_beyond_refused(monkeypatch):
+    M, report = [["1", "0"], ["0", "1"], ["1", "1"]], _motion_report(2)
+    report["certificate"]["motion"] = ["1/3", "1/5"]  # a common denominator of 15: 4 bits, twice
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 8)
+    assert check_report(M, report).ok
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 7)
+    assert check_report(M, report).problems[0].startswith("motion: a common denominator of 4 bits for 2 entries")
+
+
+def test_weights_at_the_size_limit_are_checked_and_one_bit_beyond_refused(monkeypatch):
+    M, report = [["1", "0"], ["0", "1"], ["-1", "-1"]], _form_closed(["1/3", "1/3", "1/3"], [0, 1])
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 6)  # a common denominator of 3: 2 bits, three times
+    assert check_report(M, report).ok
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 5)
+    assert check_report(M, report).problems[0].startswith("weights: a common denominator of 2 bits for 3 entries")
+
+
+def test_the_limit_adds_up_every_row_before(monkeypatch):
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 1000)  # 370 bits a row: two rows fit, three do not
+    assert check_report([_coprime_row(10)] * 2, _motion_report(10)).ok
+    problem = check_report([_coprime_row(10)] * 3, _motion_report(10)).problems[0]
+    assert problem.startswith("M[2]: a common denominator of") and "after 740 bits for the rows before" in problem
