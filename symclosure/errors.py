@@ -14,6 +14,7 @@ symclosure's own classes:
 :class:`SignUndecidable`          a sign that could not be proved (``ArithmeticError``)
 :class:`NotAlgebraicError`        a number that is not algebraic (``ArithmeticError``)
 :class:`CertificateError`         a proof that fails its independent check (``AssertionError``)
+:class:`WorkerLost`               a sweep's worker process died again and again (``RuntimeError``)
 :class:`Terminated`               SIGTERM received (a ``KeyboardInterrupt``, not an ``Exception``)
 ================================  ==========================================
 
@@ -34,6 +35,7 @@ __all__ = [
     "SymclosureError",
     "Terminated",
     "UnsupportedEntryError",
+    "WorkerLost",
 ]
 
 
@@ -78,6 +80,14 @@ class CertificateError(SymclosureError, AssertionError):
 
     Raised by :func:`symclosure.certify` only if symclosure itself is wrong:
     a verdict whose proof does not check is never reported.
+    """
+
+
+class WorkerLost(SymclosureError, RuntimeError):
+    """A sweep's worker process died on the same points more than ``SWEEP_RETRIES`` times (out of memory?).
+
+    Not bad input: the command line exits with status 75 (EX_TEMPFAIL); the finished
+    chunks are kept, so ``--resume DIR`` goes on from them.
     """
 
 

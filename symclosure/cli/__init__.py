@@ -29,7 +29,7 @@ import sys
 import threading
 
 from symclosure import __version__
-from symclosure.errors import CertificateError, SymclosureError
+from symclosure.errors import CertificateError, SymclosureError, WorkerLost
 
 __all__ = ["COMMANDS", "LOG_FORMAT", "build_parser", "main"]
 
@@ -129,6 +129,9 @@ def main(argv=None) -> int:
     except CertificateError as exc:
         print(f"symclosure: INTERNAL ERROR: {exc}", file=sys.stderr)
         return 70
+    except WorkerLost as exc:  # not bad input: a worker process keeps dying (memory); --resume goes on
+        print(f"symclosure: error: {exc}", file=sys.stderr)
+        return 75
     except SymclosureError as exc:
         print(f"symclosure: error: {exc}", file=sys.stderr)
         return 2

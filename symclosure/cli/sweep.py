@@ -38,6 +38,9 @@ def add_arguments(p) -> None:
                    help="draw the verdicts (a strip with the margin in 1-D, a map in 2-D)")
     p.add_argument("--resume", default=None, metavar="DIR",
                    help="keep the finished chunks in DIR; run again with it to skip the points already done")
+    p.add_argument("--no-reverify", dest="reverify", action="store_false",
+                   help="with --resume: trust the kept chunks' rows after checking their form and digests, "
+                        "without deriving M again and re-running the verifier (faster; only for chunks you made)")
     p.add_argument("--no-margin", dest="margin", action="store_false",
                    help="skip the certified margin (it costs about 40 %% of a point on irrational M)")
     p.add_argument("--method", choices=("auto", "exact"), default="auto",
@@ -73,7 +76,10 @@ def run(args) -> int:
         raise InputError(f"--plot {args.plot}: a picture shows 1 or 2 varied names, this sweep has "
                          f"{len(spec.grid.axes)}")
     start = time.monotonic()
-    df = run_plan(spec, _model, workers=workers, dask=args.dask, resume=args.resume, reports=rep, progress=True)
+    if not args.reverify and args.resume is None:
+        raise InputError("--no-reverify applies to the chunks kept by --resume DIR; give --resume")
+    df = run_plan(spec, _model, workers=workers, dask=args.dask, resume=args.resume, reports=rep, progress=True,
+                  reverify=args.reverify)
     seconds = time.monotonic() - start
     outputs = {}
     if out is not None:

@@ -24,7 +24,7 @@ import signal
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 
-from symclosure.errors import InputError, SymclosureError
+from symclosure.errors import InputError, WorkerLost
 from symclosure.limits import DASK_CONNECT_TIMEOUT as CONNECT_TIMEOUT
 from symclosure.limits import SWEEP_RETRIES as RETRIES
 
@@ -73,36 +73,42 @@ def run_chunks(spec, store, todo: list[int], *, workers: int = 1, dask=None, on_
     left = list(todo)
     while left:
         pool = ProcessPoolExecutor(max_workers=workers, mp_context=_context(), initializer=_worker_init)
-        futures = {}
+        queue, inflight, broken = list(left), {}, set()  # at most `workers` in flight: those are the ones running
         try:
-            for k in left:
-                futures[pool.submit(run_chunk, spec, k, store.chunk_range(k))] = k
-            pending = set(futures)
-            while pending:
-                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            while queue or inflight:
+                while queue and len(inflight) < workers:
+                    k = queue.pop(0)
+                    inflight[pool.submit(run_chunk, spec, k, store.chunk_range(k))] = k
+                finished, _ = wait(inflight, return_when=FIRST_COMPLETED)
                 for f in finished:
-                    k = futures[f]
+                    k = inflight.pop(f)
                     try:
                         _, rows, reports = f.result()
                     except BrokenProcessPool:
+                        broken.add(k)
                         continue
                     store.write(k, rows, reports)
                     left.remove(k)
                     if on_done:
                         on_done(len(rows))
-        except BrokenProcessPool:
+                if broken:
+                    break
+        except BrokenProcessPool:  # the pool broke between two submissions
             pass
         except BaseException:  # Ctrl-C, SIGTERM, an error: stop the workers now, keep the written chunks
             for proc in list((getattr(pool, "_processes", None) or {}).values()):  # the stdlib keeps no public list
                 proc.terminate()
             pool.shutdown(wait=False, cancel_futures=True)
             raise
+        broken.update(inflight.values())  # a worker died: the chunks running beside it died with the pool
         pool.shutdown(wait=True, cancel_futures=True)
-        for k in left:
+        for k in broken:  # only the chunks that were running: the pool cannot tell which one killed it
             tries[k] += 1
-            if tries[k] > RETRIES:
-                raise SymclosureError(f"sweep: a worker died {tries[k]} times on points {store.chunk_range(k).start}.."
-                                  f"{store.chunk_range(k).stop - 1} (out of memory?); the finished chunks are kept")
+        lost = sorted(k for k in broken if tries[k] > RETRIES)
+        if lost:
+            where = ", ".join(f"{store.chunk_range(k).start}..{store.chunk_range(k).stop - 1}" for k in lost)
+            raise WorkerLost(f"sweep: a worker died {RETRIES + 1} times while running points {where} (out of "
+                             f"memory?); the finished chunks are kept")
     return None
 
 
@@ -135,12 +141,16 @@ def connect_dask(address: str):
 
 
 def _run_dask(spec, store, todo, client, on_done) -> None:
-    from distributed import as_completed
+    from distributed import KilledWorker, as_completed
 
     futures = [client.submit(run_chunk, spec, k, store.chunk_range(k), pure=False, retries=RETRIES) for k in todo]
     try:
         for f in as_completed(futures):
-            k, rows, reports = f.result()
+            try:
+                k, rows, reports = f.result()
+            except KilledWorker as exc:  # the scheduler gave up after its allowed failures
+                raise WorkerLost(f"sweep: Dask workers died running {exc.task!r} (out of memory?); the finished "
+                                 f"chunks are kept") from None
             store.write(k, rows, reports)
             f.release()
             if on_done:

@@ -207,3 +207,21 @@ def test_reverify_false_keeps_the_other_checks_but_trusts_the_certificate(tmp_pa
     _edit(tmp_path, 1, row=lambda r: r.update(status="not-form-closed"))
     with pytest.raises(InputError, match=r"chunk-0000001\.json: point 1: the row's status"):
         symclosure.sweep(FIG3C, ["x_1=-1..1:3"], resume=tmp_path, reverify=False)
+
+
+def test_no_reverify_on_the_command_line(tmp_path, capsys):
+    """--no-reverify is reverify=False (the consistently forged margin is kept); it needs --resume."""
+    args = ["sweep", str(FIG3C), "--vary", "x_1=-1..1:3", "--workers", "1", "-o", str(tmp_path / "t.csv")]
+    assert main([*args, "--resume", str(tmp_path / "d")]) == 0
+
+    def forge(rep):
+        rep["margin"]["value"] = "1/2"
+
+    _edit(tmp_path / "d", 0, row=lambda r: r.update(margin="1/2", margin_float=0.5), report=forge, redigest=True)
+    capsys.readouterr()
+    assert main([*args, "--resume", str(tmp_path / "d")]) == 2  # re-verified: the forged margin is refused
+    assert "chunk-0000000" in capsys.readouterr().err
+    assert main([*args, "--resume", str(tmp_path / "d"), "--no-reverify"]) == 0
+    assert (tmp_path / "t.csv").read_text().splitlines()[1].split(",").count("1/2") == 1
+    assert main([*args, "--no-reverify"]) == 2
+    assert "--no-reverify applies to the chunks kept by --resume DIR" in capsys.readouterr().err

@@ -130,6 +130,30 @@ def test_a_worker_that_dies_is_replaced_and_its_points_rerun(reference, tmp_path
     pd.testing.assert_frame_equal(df, reference[0])
 
 
+def test_a_worker_that_always_dies_is_worker_lost_and_keeps_the_chunks(tmp_path, monkeypatch):
+    """Point 1 kills its worker every time: WorkerLost after SWEEP_RETRIES, exit 75 on the command line.
+
+    Only chunks running beside it are counted (at most one other, with 2 workers); the queued ones are not."""
+    import symclosure.sweep.point as point
+    from symclosure.cli import main
+    from symclosure.errors import WorkerLost
+
+    real = point.evaluate_point
+
+    def dying(spec, i):
+        if i == 1:
+            os._exit(1)
+        return real(spec, i)
+
+    monkeypatch.setattr(point, "evaluate_point", dying)  # inherited by the forked workers
+    with pytest.raises(WorkerLost, match=r"sweep: a worker died 4 times while running points (\d\.\.\d, )?1\.\.1(, \d\.\.\d)? "
+                                         r"\(out of memory\?\); the finished chunks are kept") as e:
+        symclosure.sweep(MODEL, [AXIS], at=FOLLOW, workers=2, resume=tmp_path / "a")
+    assert "\n" not in str(e.value)
+    assert main(["sweep", str(MODEL), "--vary", AXIS, "--at", FOLLOW[0], "--at", FOLLOW[1], "--workers", "2",
+                 "--resume", str(tmp_path / "b")]) == 75
+
+
 def _cli(*args):
     return [sys.executable, "-c", "import sys; from symclosure.cli import main; sys.exit(main(sys.argv[1:]))", *args]
 
