@@ -123,7 +123,8 @@ def test_random_smooth_expressions(e, p):
 
 def test_path_series_are_the_taylor_coefficients_of_the_composed_function():
     t = sympy.Symbol("t", real=True)
-    cases = [EXPRESSIONS[0]] + EXPRESSIONS[2:4] + EXPRESSIONS[6:9] + [sympy.cos(sympy.pi / 6 + x) * sympy.exp(-y) + z**4]
+    cases = [EXPRESSIONS[0]] + EXPRESSIONS[2:4] + EXPRESSIONS[6:9]
+    cases.append(sympy.cos(sympy.pi / 6 + x) * sympy.exp(-y) + z**4)
     paths = [((0, 0, 0), (1, 2, -1), (3, 0, 1)), ((1, half, 0), (0, 1, sympy.sqrt(2)), (0, 0, 0))]
     for e in cases:
         for p, v, a in paths:
