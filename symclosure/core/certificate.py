@@ -282,7 +282,8 @@ class Certification:
         return len(self.matrix)
 
     def to_json(self) -> dict:
-        """The report as a JSON-ready dict; exact numbers are strings."""
+        """The report as a JSON-ready dict; exact numbers are strings, and M is embedded (``check REPORT``
+        verifies against it alone)."""
         out = {
             "verdict": self.verdict.value,
             "order": self.order,
@@ -295,6 +296,7 @@ class Certification:
             "free_cone": None if self.free_cone is None else self.free_cone.to_json(),
             "path": self.path,
             "method": self.method,
+            "M": [[format_number(x) for x in row] for row in self.matrix],
         }
         if self.path != "rational":
             out["precision"] = self.precision
