@@ -676,8 +676,8 @@ def _is_system_file(path) -> bool:
 
     Any of the tables ``[system]``, ``[planar_body]``, ``[[constraint]]`` makes it a
     constraint-system file, so that a system file missing one of them is refused by
-    the system loader (naming what is missing), not read as a hand model. Note: this
-    duplicates ``symclosure.cli.certify.is_constraint_system`` (which tests ``system``).
+    the system loader (naming what is missing), not read as a hand model, as
+    ``symclosure.cli.certify.is_constraint_system`` does.
     """
     import tomllib
 

@@ -39,14 +39,18 @@ def add_arguments(p) -> None:
 
 
 def is_constraint_system(path: str) -> bool:
-    """A TOML file with a [system] table: constraint functions or a planar body (docs/higher_order.rst)."""
+    """A TOML file with a ``[system]``, ``[planar_body]`` or ``[[constraint]]`` table (docs/higher_order.rst).
+
+    Any one of them makes it a constraint system, so that a system file missing another is refused by the
+    system loader, naming what is missing, rather than read as a hand model (``symclosure.plot`` does the same).
+    """
     if not str(path).lower().endswith(".toml"):
         return False
     try:
         data = tomllib.loads(read_text(path, "a TOML file"))
     except (InputError, tomllib.TOMLDecodeError):
         return False  # the model loader reports the problem with its place
-    return "system" in data
+    return "system" in data or "planar_body" in data or "constraint" in data
 
 
 _log = logging.getLogger(__name__)

@@ -285,6 +285,17 @@ def test_plot_a_constraint_system_missing_a_table(tmp_path, content, needle):
     assert needle in err and "model" not in err, err
 
 
+@pytest.mark.parametrize("content, needle", [
+    ('[system]\nvariables = ["x"]\n[at]\nx = 0\n', "expected one or more [[constraint]] tables"),
+    ('[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "system: expected a table"),
+], ids=["no [[constraint]]", "no [system]"])
+def test_certify_a_constraint_system_missing_a_table(tmp_path, content, needle):
+    """certify tells a system file by the same tables as plot: refused as a system file, not read as a model."""
+    f = _write(tmp_path, "s.toml", content)
+    err = _assert_refusal(["certify", f], f)
+    assert needle in err and "model" not in err, err
+
+
 # -- hand models: certify, show, forces, derive, plot MODEL.toml -----------------------------------
 MODELS = {
     "invalid TOML": "[model\n",
