@@ -60,7 +60,10 @@ def loads_system(text: str, path: str = "<string>") -> ConstraintSystem:
         meta = check_table(data.get("system", {}), f"{path}: system", {"name", "source"})
         return planar_body_from_table(data["planar_body"], path, name=str(meta.get("name", "")),
                                       source=str(meta.get("source", "")), at=data.get("at"), step=step)
-    meta = check_table(data.get("system"), f"{path}: system", {"name", "source", "variables", "notes"}, {"variables"})
+    if "system" not in data:
+        raise InputError(f"{path}: no [system] table; expected [system] with variables = [...] beside the "
+                         f"[[constraint]] tables (docs/higher_order.rst)")
+    meta = check_table(data["system"], f"{path}: system", {"name", "source", "variables", "notes"}, {"variables"})
     variables = meta["variables"]
     if not isinstance(variables, list) or not variables:
         raise InputError(f"{path}: system.variables: expected a non-empty array of names")

@@ -276,7 +276,7 @@ def test_plot_a_system_with_bad_options(tmp_path, argv, needle):
 @pytest.mark.parametrize("content, needle", [
     ('[system]\nvariables = ["x"]\n[at]\nx = 0\n', "expected one or more [[constraint]] tables"),
     ('[system]\n[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "system: missing key 'variables'"),
-    ('[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "system: expected a table"),
+    ('[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "no [system] table; expected [system] with variables"),
 ], ids=["no [[constraint]]", "no variables", "no [system]"])
 def test_plot_a_constraint_system_missing_a_table(tmp_path, content, needle):
     """A system file missing a table is refused as a system file, not read as a hand model."""
@@ -287,7 +287,7 @@ def test_plot_a_constraint_system_missing_a_table(tmp_path, content, needle):
 
 @pytest.mark.parametrize("content, needle", [
     ('[system]\nvariables = ["x"]\n[at]\nx = 0\n', "expected one or more [[constraint]] tables"),
-    ('[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "system: expected a table"),
+    ('[[constraint]]\nphi = "x"\n[at]\nx = 0\n', "no [system] table; expected [system] with variables"),
 ], ids=["no [[constraint]]", "no [system]"])
 def test_certify_a_constraint_system_missing_a_table(tmp_path, content, needle):
     """certify tells a system file by the same tables as plot: refused as a system file, not read as a model."""
