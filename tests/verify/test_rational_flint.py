@@ -2,6 +2,7 @@
 are exact where the modular lower bounds fail, the size limit is named, and large reports are checked."""
 
 import random
+import sys
 from decimal import Decimal
 from fractions import Fraction
 
@@ -247,3 +248,43 @@ def test_the_limit_adds_up_every_row_before(monkeypatch):
     assert check_report([_coprime_row(10)] * 2, _motion_report(10)).ok
     problem = check_report([_coprime_row(10)] * 3, _motion_report(10)).problems[0]
     assert problem.startswith("M[2]: a common denominator of") and "after 740 bits for the rows before" in problem
+
+
+# --- what the fast reader leaves to the general one: long decimals, int subclasses; and the last-resort result -----
+# kills x__number__mutmut_29, 31, 34-38 (the long-entry branch, now reached only by entries the fast reader does not
+# take), x_check_report__mutmut_275, 279, 280 (the motion of an undetermined report named) and 339 (ok = None).
+
+
+def test_a_long_decimal_entry_is_read_exactly_and_the_int_limit_restored():
+    from symclosure.verify.inputs import MAX_ENTRY_CHARS
+
+    limit = sys.get_int_max_str_digits()
+    M, report = [["1", "0"], ["0", "1"], ["1", "1"]], _motion_report(2)
+    for x in ("0." + "0" * 5000 + "3", "3." + "0" * (MAX_ENTRY_CHARS - 2)):  # 5,003 and MAX_ENTRY_CHARS characters
+        report["certificate"]["motion"] = [x, "1"]
+        assert check_report(M, report) == rational.CheckResult(True, (), ("M motion > 0 in every row (eq. 36)",))
+        assert sys.get_int_max_str_digits() == limit
+    report["certificate"]["motion"] = ["3." + "0" * (MAX_ENTRY_CHARS - 1), "1"]
+    assert check_report(M, report).problems == (
+        f"motion[0]: an entry of {MAX_ENTRY_CHARS + 1:,} characters, beyond the verifier's limit "
+        f"MAX_ENTRY_CHARS = {MAX_ENTRY_CHARS:,}",)
+
+
+class _Int(int):
+    """An int subclass (an IntEnum member, say): not an int by type, so the general reader takes it."""
+
+
+def test_an_int_subclass_entry_is_read_as_its_value():
+    M = [[_Int(1), _Int(0)], [_Int(0), _Int(1)], [_Int(1), _Int(1)]]
+    assert check_report(M, _motion_report(2)).ok is True
+
+
+def test_the_motion_of_an_undetermined_report_is_named_at_the_size_limit(monkeypatch):
+    monkeypatch.setattr(rational, "MAX_CLEARED_BITS", 100)
+    report = _undetermined([f"1/{10**20 + 39}", "0", "0"], ["0", "1", "1"], [1, 2], [["0", "1", "1"]], [["1", "0", "0"]])
+    assert check_report(_m(SLAB), report).problems[0].startswith("motion: a common denominator of 67 bits for 3 entries")
+
+
+def test_a_malformed_matrix_gets_the_last_resort_result():
+    result = check_report([1, 2], _motion_report(2))
+    assert result == rational.CheckResult(False, ("malformed report (TypeError: \"'int' object is not iterable\")",), ())
