@@ -65,9 +65,10 @@ MAX_DIGITS = 1_000
 #: before anything expands it.
 MAX_EXPONENT = 10_000
 
-#: Largest degree bound of an algebraic number whose minimal polynomial is computed by the sign
-#: oracle; ``cos(2*pi/n)`` has degree up to n/2, ``sqrt`` doubles it. Above it, only Arb balls and
-#: exact cancellation decide, else the sign is undecidable (never a guess).
+#: Largest degree bound of an algebraic number on which the sign oracle runs its exact zero tests
+#: (cyclotomic reduction, Liouville separation bound); ``cos(2*pi/n)`` has degree up to n/2, ``sqrt``
+#: doubles it. Above it, only Arb balls and exact cancellation decide, else the sign is undecidable
+#: (never a guess).
 MAX_ALGEBRAIC_DEGREE = 200
 
 # -- order 2 (symclosure.order2) -----------------------------------------------------------

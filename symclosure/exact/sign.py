@@ -641,8 +641,9 @@ def sign(x, where: str = "") -> int:
         if s is not None:
             return s
     raise SignUndecidable(
-        f"{where or 'value'}: {clip(sympy.sstr(e))} is within 2^-{interval.MAX_PRECISION} of 0 and cannot be shown "
-        f"to be 0 ({why}); give the configuration where the functions take algebraic values"
+        f"{where or 'value'}: the sign of {clip(sympy.sstr(e))} cannot be proved: no ball up to "
+        f"{interval.MAX_PRECISION} bits excludes 0 (it holds 0, or is not finite where the number may be undefined), "
+        f"and it cannot be shown to be 0 ({why}); give the configuration where the functions take algebraic values"
     )
 
 
