@@ -486,6 +486,9 @@ def _check(M, report):
     # symbolic cancellation (sympy's automatic evaluation to 0) can prove them.
     J = cert.get("pivot_columns")
     rank_proved = None
+    if J is None and basis is not None:  # every field is checked or refused: here it would be neither
+        raise _Fail("basis_rows of an undetermined certificate goes with pivot_columns (the rank proof); "
+                    "without them it must be null")
     if J is not None:
         B = _indices(basis, n, "basis_rows")
         J = _indices(J, g, "pivot_columns")

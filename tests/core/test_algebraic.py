@@ -369,8 +369,13 @@ def test_checker_needs_a_proved_nonzero_explicit_motion():
     for free in (["0", "0", None], ["0", UNPROVABLE_ZERO, None]):
         res = check_irrational_report(KER[:3], tampered(report, certificate__motion=free))
         assert res.problems == ("motion: the explicit (free) entries are not proved nonzero",)
-    explicit = tampered(report, certificate__motion=[UNPROVABLE_ZERO, "0", "0"], certificate__pivot_columns=None)
+    explicit = tampered(report, certificate__motion=[UNPROVABLE_ZERO, "0", "0"], certificate__pivot_columns=None,
+                        certificate__basis_rows=None)
     assert check_irrational_report(KER[:3], explicit).problems[0].startswith("motion is not proved nonzero")
+    stale = tampered(report, certificate__pivot_columns=None)  # basis_rows left without the columns it goes with
+    assert check_irrational_report(KER[:3], stale).problems == (
+        "basis_rows of an undetermined certificate goes with pivot_columns (the rank proof); without them it must "
+        "be null",)
 
 
 @pytest.mark.parametrize(
