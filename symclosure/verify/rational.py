@@ -36,7 +36,6 @@ True
 
 from __future__ import annotations
 
-import math
 import operator
 import re
 import sys
@@ -151,17 +150,22 @@ def _vector(obj, length, what):
 
 
 def _lcm(denominators, size, what, spent=0):
-    """The lcm m of the denominators, refused once ``spent + size * bits(m)`` exceeds MAX_CLEARED_BITS."""
-    m = 1
+    """The lcm m of the denominators, refused once ``spent + size * bits(m)`` exceeds MAX_CLEARED_BITS.
+
+    In FLINT's integers (GMP's subquadratic gcd): Python's gcd is quadratic, minutes on million-bit m.
+    """
+    import flint
+
+    m = flint.fmpz(1)
     for q in denominators:
-        if m % q:
-            m = m // math.gcd(m, q) * q
-            if spent + m.bit_length() * size > MAX_CLEARED_BITS:
+        if q != 1:
+            m = m.lcm(flint.fmpz(q))
+            if spent + int(m.bit_length()) * size > MAX_CLEARED_BITS:
                 before = f", after {spent:,} bits for the rows before" if spent else ""
-                raise _Fail(f"{what}: a common denominator of {m.bit_length():,} bits for {size} entries{before}, beyond "
+                raise _Fail(f"{what}: a common denominator of {int(m.bit_length()):,} bits for {size} entries{before}, beyond "
                             f"the verifier's limit MAX_CLEARED_BITS = {MAX_CLEARED_BITS:,} (entries x bits of their "
                             "common denominator)")
-    return m
+    return int(m)
 
 
 def _clear(pairs, what, spent=0):
@@ -272,6 +276,8 @@ def check_report(matrix, report: dict) -> CheckResult:
         eq = report.get("equality_rows")
         if not isinstance(eq, list) or not all(isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in eq):
             raise _Fail("equality_rows must be a list of row indices")
+        if len(set(eq)) != len(eq):
+            raise _Fail("equality_rows lists a row twice")
         eq = set(eq)
 
         if verdict == "not-form-closed":

@@ -239,13 +239,14 @@ def test_a_configuration_the_model_refuses_is_one_line_naming_both(fig3c_report,
 
 
 def test_check_against_the_embedded_m_imports_no_solver(fig3c_report, tmp_path):
-    """`check REPORT` on a rational report runs on the verifier alone: no sympy, FLINT, mpmath, scipy or cdd."""
+    """`check REPORT` on a rational report runs on the verifier alone: no sympy, mpmath, scipy or cdd (FLINT's exact
+    integer matrices are the verifier's own, issue 15)."""
     import subprocess
     import sys
 
     path = _write(tmp_path, fig3c_report)
     code = ("import sys; from symclosure.cli import main; status = main(['check', sys.argv[1]]); "
-            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('sympy', 'flint', 'mpmath', 'scipy', 'cdd')); "
+            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('sympy', 'mpmath', 'scipy', 'cdd')); "
             "print(status, heavy)")
     r = subprocess.run([sys.executable, "-c", code, path], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr

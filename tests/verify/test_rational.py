@@ -27,7 +27,7 @@ def test_checker_module_imports_nothing_from_the_solver():
     source = open(checker.__file__, encoding="utf-8").read()
     imports = [line.strip() for line in source.splitlines() if line.strip().startswith(("import ", "from "))]
     assert list(dict.fromkeys(imports)) == [  # FLINT is imported where it is first used, in several functions
-        "from __future__ import annotations", "import math", "import operator", "import re", "import sys",
+        "from __future__ import annotations", "import operator", "import re", "import sys",
         "from decimal import Decimal", "from fractions import Fraction",
         "from symclosure.verify.fields import check_fields",
         "from symclosure.verify.inputs import MAX_ENTRY_CHARS, echo",

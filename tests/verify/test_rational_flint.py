@@ -288,3 +288,35 @@ def test_the_motion_of_an_undetermined_report_is_named_at_the_size_limit(monkeyp
 def test_a_malformed_matrix_gets_the_last_resort_result():
     result = check_report([1, 2], _motion_report(2))
     assert result == rational.CheckResult(False, ("malformed report (TypeError: \"'int' object is not iterable\")",), ())
+
+
+def test_weights_with_huge_unrelated_denominators_are_refused_quickly():
+    """The common denominator is built in FLINT (GMP's subquadratic gcd): 60 weights 1/(10**30000 + 2k + 1) are
+    refused by MAX_CLEARED_BITS (Python's quadratic gcd took minutes on the adversary's 99,000-digit version)."""
+    n = 60
+    weights = [f"1/1{str(2 * k + 1).zfill(30000)}" for k in range(n)]  # 1/(10**30000 + 2k + 1), as text
+    report = {"verdict": "form-closed", "order": 1, "g": 1, "constraints": n, "columns": ["u"],
+              "rows": [f"r{i}" for i in range(n)], "certificate": {"motion": None, "weights": weights,
+                                                                  "basis_rows": [0]},
+              "equality_rows": list(range(n)), "free_cone": None, "path": "rational", "method": "x"}
+    M = [[1] if i % 2 == 0 else [-1] for i in range(n)]
+    from symclosure.verify.rational import MAX_CLEARED_BITS, check_report
+
+    res = check_report(M, report)
+    assert not res.ok
+    assert "weights: a common denominator of" in res.problems[0]
+    assert f"MAX_CLEARED_BITS = {MAX_CLEARED_BITS:,}" in res.problems[0]
+
+
+def test_equality_rows_listed_twice_are_refused():
+    """As the irrational checker does: a list with a repeated row is not the set it claims to be (adversary)."""
+    from symclosure.verify.rational import check_report
+
+    M = [[1, -1, 0], [-1, 0, 1], [0, 1, 0], [0, 0, -1]]
+    report = {"verdict": "form-closed", "order": 1, "g": 3, "constraints": 4, "columns": ["u_x", "x_1", "x_2"],
+              "rows": ["a", "b", "c", "d"], "certificate": {"motion": None, "weights": ["1", "1", "1", "1"],
+                                                            "basis_rows": [0, 1, 2]},
+              "equality_rows": [0, 1, 2, 3], "free_cone": None, "path": "rational", "method": "x"}
+    assert check_report(M, report).ok
+    res = check_report(M, {**report, "equality_rows": [0, 1, 2, 3, 3]})
+    assert not res.ok and res.problems == ("equality_rows lists a row twice",)
