@@ -22,6 +22,10 @@ mpmath interval arithmetic at increasing precision. Claims:
   form :math:`Z^T (\\sum \\lambda_i \\nabla^2\\varphi_i) Z` and its leading
   principal minors are as reported, with the reported signs;
 * ``form-closed``: the signs alternate, :math:`(-1)^k D_k > 0` (negative definite);
+  or Z is empty (:math:`\\ker M_S = \\{0\\}`, so :math:`C = \\{0\\}`: first order
+  already decides, and no other verdict is accepted). An order-2 report with
+  ``first_order`` null is judged on its order-2 evidence alone: the verdict
+  must be the one that evidence proves, whatever first order would say;
 * ``not-form-closed``: along the escape path
   :math:`w_0 + t v + \\tfrac{t^2}{2} a` (v nonzero), every constraint's Taylor
   coefficients below the reported order vanish and the reported one is
@@ -61,7 +65,7 @@ from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
 from symclosure.verify.irrational import LIMIT_BITS, _Oracle
 
-__all__ = ["MAX_EXPANSION_TERMS", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report", "system_functions"]
+__all__ = ["MAX_EXPANSION_TERMS", "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report", "system_functions"]
 
 
 @dataclass(frozen=True)
@@ -83,6 +87,12 @@ _FUNCS = {"sqrt": sympy.sqrt, "sin": sympy.sin, "cos": sympy.cos, "tan": sympy.t
 
 #: Highest Taylor order of an escape path's leading coefficient that the checker computes.
 MAX_TAYLOR_ORDER = 32
+#: Most coefficient operations of one escape path's Taylor series: (distinct non-constant sub-expressions
+#: of phi) x (order + 1)^2. Beyond it the leading coefficient is refused, not computed for minutes.
+MAX_SERIES_WORK = 400_000
+#: Most expression nodes of all the Taylor coefficients computed for one escape constraint (irrational
+#: values at w0 make the coefficients swell): beyond it the leading coefficient is refused.
+MAX_SERIES_NODES = 200_000
 #: Most characters of a free-text field (``reason``, ``notes``, ``system.name``).
 MAX_TEXT_CHARS = 100_000
 
@@ -135,6 +145,9 @@ def _expand(e):
     except _TooBig:
         return e
     return sympy.expand(e)
+
+
+_expand_bounded = _expand
 
 
 def _parse(text, names: dict, what: str) -> sympy.Expr:
@@ -604,8 +617,17 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     checked.append(f"reduced form and its leading principal minors recomputed (signs {got})")
     if "inertia" in so:
         _inertia(so["inertia"], R, k, checked)
-    definite = k > 0 and all(s == (-1) ** (m + 1) for m, s in enumerate(got))
     escape = so.get("escape")
+    if k == 0:  # ker M_S = {0}: M v >= 0 gives (M v)_S >= 0 with weights_S^T (M v)_S = 0, so (M v)_S = 0, v = 0
+        if verdict != "form-closed":
+            raise _Fail(f"the verdict is {verdict!r}, but the basis is empty: ker M_S = {{0}} proves C = {{0}} "
+                        "(eq. 36-38), i.e. form-closed (at first order already)")
+        if escape is not None:
+            raise _Fail("a form-closed report carries no escape path")
+        checked.append("form-closed: ker M_S = {0}, so C = {v : M v >= 0} = {0} (eq. 36-38); first order alone "
+                       "decides, the order-2 evidence proves it")
+        return
+    definite = all(s == (-1) ** (m + 1) for m, s in enumerate(got))
     if verdict == "form-closed":
         if not definite:
             raise _Fail("form-closed needs a negative definite reduced form: (-1)^k D_k > 0 for every k")
@@ -680,6 +702,7 @@ def _escape(esc, phis, X, w0, rows, checked):
     lead = _list(esc.get("leading"), "escape.leading", len(phis))
     t = sympy.Symbol("t", real=True)
     sub = {x: x0 + t * vj + t**2 / 2 * aj for x, x0, vj, aj in zip(X, w0, v, a)}
+    path = {x: [x0, vj, aj / 2] for x, x0, vj, aj in zip(X, w0, v, a)}
     for i, (phi, claim) in enumerate(zip(phis, lead)):
         f = phi.xreplace(sub)
         if not isinstance(claim, dict):
@@ -704,11 +727,9 @@ def _escape(esc, phis, X, w0, rows, checked):
         if k > MAX_TAYLOR_ORDER:
             raise _Fail(f"escape.leading[{i}].order = {echo(k)} is beyond the verifier's limit "
                         f"MAX_TAYLOR_ORDER = {MAX_TAYLOR_ORDER}")
-        d, fact = f, 1
+        coeffs = _series(phi, path, k, f"escape.leading[{i}] ({rows[i]})")
         for m in range(1, k + 1):
-            d = sympy.diff(d, t)
-            fact *= m
-            c = d.xreplace({t: 0}) / fact
+            c = coeffs[m]
             s = _sign(c, f"{rows[i]}: Taylor coefficient {m}")
             if m < k and s != 0:
                 raise _Fail(f"{rows[i]}: Taylor coefficient {m} along the path is {_show((c))}, not 0")
@@ -718,6 +739,150 @@ def _escape(esc, phis, X, w0, rows, checked):
                                                  "coefficient"):
             raise _Fail(f"escape.leading[{i}].coefficient is not the Taylor coefficient {_show((c))}")
     checked.append("escape path: every phi_i(w(t)) has a positive leading Taylor coefficient or is identically 0")
+
+
+def _series(f, path: dict, K: int, what: str) -> list:
+    """The Taylor coefficients ``c_0 .. c_K`` of ``f(w(t))`` at t = 0, by truncated power series.
+
+    ``path`` maps each variable to the coefficients of its polynomial path
+    ``w0 + t v + t^2 a / 2``. No derivative of the composed function is
+    taken: sums and products are termwise and Cauchy products; for
+    ``b = u^alpha`` (u_0 != 0) Miller's recurrence
+    ``n u_0 b_n = sum_{k=1}^n (alpha k - (n - k)) u_k b_{n-k}`` (from
+    ``u b' = alpha u' b``); ``b = exp(u)``: ``n b_n = sum k u_k b_{n-k}``;
+    ``b = log(u)``: ``u_0 b_n = u_n - (1/n) sum_{k<n} k b_k u_{n-k}``;
+    ``sin``/``cos`` together (``s' = u' c``, ``c' = -u' s``); ``tan`` a
+    quotient; ``atan``, ``asin``, ``acos`` the integral of ``u'/(1 + u^2)``,
+    ``+-u'/sqrt(1 - u^2)``. Every division is by a value at w0 that
+    :func:`_defined` proved nonzero. Work: (distinct non-constant
+    sub-expressions) x (K + 1)^2 <= MAX_SERIES_WORK and at most MAX_SERIES_NODES
+    expression nodes in all the coefficients, else refused.
+
+    >>> x = sympy.Symbol("x", real=True)
+    >>> _series(sympy.exp(sympy.sin(x)), {x: [0, 1]}, 4, "phi")
+    [1, 1, 1/2, 0, -1/8]
+    """
+    nodes = {e for e in sympy.preorder_traversal(f) if e.free_symbols}
+    if len(nodes) * (K + 1) ** 2 > MAX_SERIES_WORK:
+        raise _Fail(f"{what}: the Taylor series to order {K} of a function of {len(nodes)} sub-expressions is "
+                    f"beyond the verifier's limit MAX_SERIES_WORK = {MAX_SERIES_WORK:,} (sub-expressions x "
+                    "(order + 1)^2)")
+    zero = sympy.Integer(0)
+    budget = [MAX_SERIES_NODES]
+
+    def _expand(c):  # the module's bounded expand, counting the nodes made against MAX_SERIES_NODES
+        c = _expand_bounded(c)
+        if not c.is_Atom:
+            for _node in sympy.preorder_traversal(c):
+                budget[0] -= 1
+                if budget[0] < 0:
+                    raise _Fail(f"{what}: the Taylor coefficients to order {K} grow beyond the verifier's limit "
+                                f"MAX_SERIES_NODES = {MAX_SERIES_NODES:,} expression nodes")
+        return c
+
+    def const(c):
+        return [c] + [zero] * K
+
+    def mul(p, q):
+        out = [zero] * (K + 1)
+        for i, x in enumerate(p):
+            if x != 0:
+                for j in range(K + 1 - i):
+                    if q[j] != 0:
+                        out[i + j] += x * q[j]
+        return [_expand(c) for c in out]
+
+    def div(u, w):  # q = u / w, w_0 proved nonzero
+        q = []
+        for n in range(K + 1):
+            q.append(_expand((u[n] - sum((w[k] * q[n - k] for k in range(1, n + 1) if w[k] != 0), zero)) / w[0]))
+        return q
+
+    def power(u, alpha):
+        if alpha.is_Integer and alpha >= 0:
+            out, base, m = const(sympy.Integer(1)), u, int(alpha)
+            while m:
+                if m & 1:
+                    out = mul(out, base)
+                m >>= 1
+                if m:
+                    base = mul(base, base)
+            return out
+        b = [u[0] ** alpha]
+        for n in range(1, K + 1):
+            b.append(_expand(sum((((alpha * k - (n - k)) * u[k] * b[n - k]) for k in range(1, n + 1) if u[k] != 0),
+                                 zero) / (n * u[0])))
+        return b
+
+    def exp(u):
+        b = [sympy.exp(u[0])]
+        for n in range(1, K + 1):
+            b.append(_expand(sum((k * u[k] * b[n - k] for k in range(1, n + 1) if u[k] != 0), zero) / n))
+        return b
+
+    def log(u):
+        b = [sympy.log(u[0])]
+        for n in range(1, K + 1):
+            b.append(_expand((u[n] - sum((k * b[k] * u[n - k] for k in range(1, n)), zero) / n) / u[0]))
+        return b
+
+    def sincos(u):
+        s, c = [sympy.sin(u[0])], [sympy.cos(u[0])]
+        for n in range(1, K + 1):
+            terms = [(k * u[k], n - k) for k in range(1, n + 1) if u[k] != 0]
+            s.append(_expand(sum((a * c[m] for a, m in terms), zero) / n))
+            c.append(_expand(-sum((a * s[m] for a, m in terms), zero) / n))
+        return s, c
+
+    def integral(u, d):  # b with b_0 = u0 and b' = d
+        return [u] + [_expand(d[n - 1] / n) for n in range(1, K + 1)]
+
+    def deriv(u):
+        return [(m + 1) * u[m + 1] for m in range(K)] + [zero]
+
+    memo: dict = {}
+
+    def go(e):
+        if not e.free_symbols:
+            return const(e)
+        if e in memo:
+            return memo[e]
+        if e.is_Symbol:
+            out = (list(path[e]) + [zero] * (K + 1))[:K + 1]
+        elif e.is_Add:
+            parts = [go(a) for a in e.args]
+            out = [_expand(sympy.Add(*c)) for c in zip(*parts)]
+        elif e.is_Mul:
+            out = go(e.args[0])
+            for a in e.args[1:]:
+                out = mul(out, go(a))
+        elif e.is_Pow and e.exp.is_Rational:
+            out = power(go(e.base), e.exp)
+        elif e.is_Pow:  # base^x = exp(x log base), base proved > 0 (or E)
+            out = exp(go(e.exp) if e.base is sympy.E else mul(go(e.exp), log(go(e.base))))
+        elif isinstance(e, sympy.exp):
+            out = exp(go(e.args[0]))
+        elif isinstance(e, sympy.log):
+            out = log(go(e.args[0]))
+        elif isinstance(e, (sympy.sin, sympy.cos, sympy.tan)):
+            s, c = sincos(go(e.args[0]))
+            out = s if isinstance(e, sympy.sin) else c if isinstance(e, sympy.cos) else div(s, c)
+        elif isinstance(e, (sympy.atan, sympy.asin, sympy.acos)):
+            u = go(e.args[0])
+            if isinstance(e, sympy.atan):
+                d = div(deriv(u), [_expand(c) for c in map(sum, zip(const(sympy.Integer(1)), mul(u, u)))])
+            else:
+                d = mul(deriv(u), power([_expand(c) for c in map(lambda p: p[0] - p[1], zip(const(sympy.Integer(1)),
+                                                                                           mul(u, u)))],
+                                        sympy.Rational(-1, 2)))
+                d = d if isinstance(e, sympy.asin) else [-c for c in d]
+            out = integral(e.func(u[0]), d)
+        else:
+            raise _Fail(f"{what}: the function {e.func} is not supported by the checker")
+        memo[e] = out
+        return out
+
+    return go(f)
 
 
 def _first(M, fo, checked):
