@@ -65,7 +65,9 @@ from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
 from symclosure.verify.irrational import LIMIT_BITS, _Oracle
 
-__all__ = ["MAX_EXPANSION_TERMS", "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report", "system_functions"]
+__all__ = ["MAX_EXPANSION_TERMS", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES", "MAX_SERIES_NODES",
+           "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report",
+           "system_functions"]
 
 
 @dataclass(frozen=True)
@@ -93,6 +95,11 @@ MAX_SERIES_WORK = 400_000
 #: Most expression nodes of all the Taylor coefficients computed for one escape constraint (irrational
 #: values at w0 make the coefficients swell): beyond it the leading coefficient is refused.
 MAX_SERIES_NODES = 200_000
+#: Most variables (g) of an order-2 report: gradients, Hessians and ranks cost about n g^2 exact sign tests
+#: (the largest system of derivations/ has 6; a 100-variable report ran for 260 s).
+MAX_ORDER2_VARIABLES = 32
+#: Most constraints (n) of an order-2 report (the largest system of derivations/ has 9).
+MAX_ORDER2_CONSTRAINTS = 64
 #: Most characters of a free-text field (``reason``, ``notes``, ``system.name``).
 MAX_TEXT_CHARS = 100_000
 
@@ -490,9 +497,15 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     syms = {v: sympy.Symbol(v, real=True) for v in names}
     X = [syms[v] for v in names]
     g = len(X)
+    if g > MAX_ORDER2_VARIABLES:
+        raise _Fail(f"system.variables has {g} variables, beyond the verifier's limit MAX_ORDER2_VARIABLES = "
+                    f"{MAX_ORDER2_VARIABLES}")
     cons = _list(sysj.get("constraints"), "system.constraints")
     if not cons:
         raise _Fail("system.constraints is empty")
+    if len(cons) > MAX_ORDER2_CONSTRAINTS:
+        raise _Fail(f"system.constraints has {len(cons)} constraints, beyond the verifier's limit "
+                    f"MAX_ORDER2_CONSTRAINTS = {MAX_ORDER2_CONSTRAINTS}")
     for i, c in enumerate(cons):
         if not isinstance(c, dict):
             raise _Fail(f"system.constraints[{i}] is not an object with 'name' and 'phi'")
@@ -525,7 +538,10 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     checked.append(f"every constraint is active at w0 ({n} constraints, g = {g})")
     grads = [[sympy.diff(phi, x) for x in X] for phi in phis]
     M = [[_expand(d.xreplace(at)) for d in row] for row in grads]
-    H = [sympy.Matrix(g, g, lambda a, b: sympy.diff(grads[i][a], X[b]).xreplace(at)) for i in range(n)]
+
+    def hessian(i):  # only for the rows of the support S, when the form is needed
+        return sympy.Matrix(g, g, lambda a, b: sympy.diff(grads[i][a], X[b]).xreplace(at)
+                            if X[b] in grads[i][a].free_symbols else sympy.Integer(0))
     if "matrix" in report:
         rep = _list(report["matrix"], "matrix", n)
         for i in range(n):
@@ -588,7 +604,7 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     checked.append(f"basis Z spans ker M_S (dimension {g - r}), which holds every first-order free motion")
     Q = sympy.zeros(g, g)
     for i in S:
-        Q += lam[i] * H[i]
+        Q += lam[i] * hessian(i)
     if "form" in so:
         rep = _list(so["form"], "form", g)
         for a in range(g):

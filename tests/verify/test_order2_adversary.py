@@ -110,3 +110,29 @@ def test_a_large_function_at_a_high_order_is_refused_by_the_work_limit(monkeypat
     with pytest.raises(_Fail, match="MAX_SERIES_WORK = 1,000"):
         _series(f, {X: [0, 1]}, 32, "f")
     assert _series(f, {X: [0, 1]}, 3, "f")[1] == 45  # small enough: computed
+
+
+# -- 3. bounded numbers of variables and constraints -----------------------------------------
+def test_too_many_variables_are_refused_at_once():
+    r = check_second_order_report(_k0("form-closed", g=order2.MAX_ORDER2_VARIABLES + 1), first_order=False)
+    assert r.problems == (f"system.variables has {order2.MAX_ORDER2_VARIABLES + 1} variables, beyond the verifier's "
+                          f"limit MAX_ORDER2_VARIABLES = {order2.MAX_ORDER2_VARIABLES}",)
+    assert r.checked == ()
+
+
+def test_too_many_constraints_are_refused_at_once():
+    report = _k0("form-closed")
+    extra = order2.MAX_ORDER2_CONSTRAINTS - 3
+    report["system"]["constraints"] += [{"name": f"d{i}", "phi": "x0 - x0"} for i in range(extra)]
+    report["second_order"]["weights"] += ["0"] * extra
+    assert check_second_order_report(report, first_order=False).ok  # at the limit: decided
+    report["system"]["constraints"].append({"name": "one_more", "phi": "x1 - x1"})
+    report["second_order"]["weights"].append("0")
+    r = check_second_order_report(report, first_order=False)
+    assert r.problems == (f"system.constraints has {order2.MAX_ORDER2_CONSTRAINTS + 1} constraints, beyond the "
+                          f"verifier's limit MAX_ORDER2_CONSTRAINTS = {order2.MAX_ORDER2_CONSTRAINTS}",)
+
+
+def test_a_report_at_the_variable_limit_is_decided():
+    r = check_second_order_report(_k0("undetermined", g=order2.MAX_ORDER2_VARIABLES), first_order=False)
+    assert not r.ok and "the basis is empty: ker M_S = {0}" in r.problems[0]
