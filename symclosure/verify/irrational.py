@@ -39,10 +39,14 @@ from symclosure.verify.fields import check_fields
 from symclosure.verify.inputs import echo
 from symclosure.verify.result import CheckResult
 
-__all__ = ["LIMIT_BITS", "check_irrational_report"]
+__all__ = ["LIMIT_BITS", "MAX_BALL_WORK", "check_irrational_report"]
 
 #: Highest precision (bits) the checker tries for a sign or a zero.
 LIMIT_BITS = 1 << 16
+#: Most Arb work of one sign or zero test, in node-bits: (nodes of the expression tree) x (precision), summed
+#: over the doubling precisions tried. A large expression stops at a lower precision, and what it leaves
+#: undecided is refused as not proved, not evaluated for minutes (a 18,000-node hidden zero: > 300 s).
+MAX_BALL_WORK = 10**8
 _NAMES = {
     "pi": sympy.pi, "E": sympy.E, "sqrt": sympy.sqrt, "cbrt": sympy.cbrt, "root": sympy.root,
     "sin": sympy.sin, "cos": sympy.cos, "tan": sympy.tan, "cot": sympy.cot, "asin": sympy.asin,
@@ -232,6 +236,17 @@ def _zero_bits(U, N, D):
     return int(((arb(N).log() + (D - 1) * u.log()) / arb(2).log()).upper().ceil().unique_fmpz()) + 1
 
 
+def _nodes(exprs) -> int:
+    """The nodes of the expression trees (what one Arb evaluation walks), counted up to MAX_BALL_WORK // 64."""
+    n, cap = 0, MAX_BALL_WORK // 64
+    for e in exprs:
+        for _node in sympy.preorder_traversal(e):
+            n += 1
+            if n > cap:
+                return n
+    return n
+
+
 class _Oracle:
     """Signs and zeros of numbers built from M and the certificate.
 
@@ -254,10 +269,13 @@ class _Oracle:
     def exact(self):
         return self.D is not None
 
-    def _loop(self, ball_at, zero_bits):
+    def _loop(self, ball_at, zero_bits, nodes=1):
         top = LIMIT_BITS if zero_bits is None else min(LIMIT_BITS, max(4096, 2 * zero_bits + 128))
-        prec = 64
+        prec, work = 64, 0
         while prec <= top:
+            work += nodes * prec
+            if work > MAX_BALL_WORK and prec > 64:
+                return None  # not determined within MAX_BALL_WORK
             x = _at(prec, ball_at)
             if x > 0:
                 return 1
@@ -278,14 +296,17 @@ class _Oracle:
                 bits = _at(64, lambda: _zero_bits(*_hb(e, D), D))
             except _NotAlgebraic:
                 bits = None
-        return self._loop(lambda: _ball(e), bits)
+        return self._loop(lambda: _ball(e), bits, _nodes([e]))
 
     def sign_nonzero(self, e):
         """+1 or -1 when an Arb ball of e excludes 0 (no zero test), else None."""
         if isinstance(e, sympy.Rational):
             return None if e == 0 else (1 if e > 0 else -1)
-        prec = 64
+        prec, work, nodes = 64, 0, _nodes([e])
         while prec <= 4096:
+            work += nodes * prec
+            if work > MAX_BALL_WORK and prec > 64:
+                return None
             x = _at(prec, lambda: _ball(e))
             if x > 0 or x < 0:
                 return 1 if x > 0 else -1
@@ -307,7 +328,8 @@ class _Oracle:
             return _zero_bits(arb(H.upper()), N, D)
 
         bits = _at(64, bound) if D is not None else None
-        s = self._loop(lambda: arb_mat(k, k, [_ball(x) for row in A for x in row]).det(), bits)
+        s = self._loop(lambda: arb_mat(k, k, [_ball(x) for row in A for x in row]).det(), bits,
+                       _nodes([x for row in A for x in row]) + k**3)
         return None if s is None else s == 0
 
 
@@ -425,7 +447,8 @@ def _check(M, report):
     def sign(e, what):
         s = oracle.sign(e)
         if s is None:
-            raise _Fail(f"the sign of {what} cannot be determined at {LIMIT_BITS} bits")
+            raise _Fail(f"the sign of {what} cannot be determined (Arb balls up to LIMIT_BITS = {LIMIT_BITS} bits "
+                        f"and MAX_BALL_WORK = {MAX_BALL_WORK:,} node-bits)")
         return s
 
     def col(j, rows):

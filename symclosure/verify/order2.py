@@ -63,11 +63,11 @@ from sympy.polys.polyerrors import PolynomialError
 from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, parse
 from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
-from symclosure.verify.irrational import LIMIT_BITS, _Oracle
+from symclosure.verify.irrational import LIMIT_BITS, MAX_BALL_WORK, _nodes, _Oracle
 
-__all__ = ["MAX_EXPANSION_TERMS", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES", "MAX_SERIES_NODES",
-           "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck", "check_second_order_report",
-           "system_functions"]
+__all__ = ["MAX_EXPANSION_TERMS", "MAX_INTERVAL_NODES", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES",
+           "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck",
+           "check_second_order_report", "system_functions"]
 
 
 @dataclass(frozen=True)
@@ -100,6 +100,9 @@ MAX_SERIES_NODES = 200_000
 MAX_ORDER2_VARIABLES = 32
 #: Most constraints (n) of an order-2 report (the largest system of derivations/ has 9).
 MAX_ORDER2_CONSTRAINTS = 64
+#: Most nodes of an expression whose sign mpmath's interval arithmetic is asked for (after Arb's balls,
+#: bounded by ``irrational.MAX_BALL_WORK``, failed), and of one printed in a message.
+MAX_INTERVAL_NODES = 2_000
 #: Most characters of a free-text field (``reason``, ``notes``, ``system.name``).
 MAX_TEXT_CHARS = 100_000
 
@@ -172,7 +175,11 @@ def _keys(obj: dict, allowed: set, what: str) -> None:
 
 
 def _show(e) -> str:
-    """An exact value as text, cut to MAX_ECHO characters (never a whole huge number)."""
+    """An exact value as text, cut to MAX_ECHO characters (never a whole huge number, nor a huge expression:
+    printing one of 18,000 nodes takes sympy 10 s)."""
+    nodes = _nodes([e])
+    if nodes > MAX_INTERVAL_NODES:
+        return f"an exact expression of more than {MAX_INTERVAL_NODES:,} nodes"
     try:
         text = sympy.sstr(e)
     except ValueError:  # an integer beyond Python's int/str limit
@@ -292,12 +299,26 @@ def _cancels(e) -> bool:
 
 
 def _strict(e, what: str) -> int:
-    """+1 or -1, proved by an interval that excludes 0; never 0 (refused when not proved)."""
+    """+1 or -1, proved by an Arb ball or an interval that excludes 0; never 0 (refused when not proved).
+
+    mpmath's intervals up to 960 digits for an expression of at most MAX_INTERVAL_NODES nodes; a larger
+    one gets Arb's balls instead (:meth:`irrational._Oracle.sign_nonzero`, up to 4096 bits and
+    MAX_BALL_WORK), which are many times faster (an 18,000-node hidden zero took mpmath minutes).
+    """
     e = sympy.sympify(e)
     if e.is_Rational:
         if e == 0:
             raise _Fail(f"{what}: {echo(e)} is 0")
         return 1 if e > 0 else -1
+    if _nodes([e]) > MAX_INTERVAL_NODES:
+        try:
+            s = _Oracle([]).sign_nonzero(e)
+        except Exception:  # noqa: BLE001 - a function Arb cannot enclose: not proved
+            s = None
+        if s is not None:
+            return s
+        raise _Fail(f"{what}: {_show(e)} is not proved nonzero (Arb balls within MAX_BALL_WORK = "
+                    f"{MAX_BALL_WORK:,} node-bits; no intervals beyond MAX_INTERVAL_NODES = {MAX_INTERVAL_NODES:,})")
     for dps in (30, 60, 120, 240, 480, 960):
         with _interval_dps(dps):
             try:
@@ -548,7 +569,8 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
             row = _list(rep[i], f"matrix[{i}]", g)
             for j in range(g):
                 if not _equal(M[i][j], _number(row[j], f"matrix[{i}][{j}]"), f"matrix[{i}][{j}]"):
-                    raise _Fail(f"matrix[{i}][{j}] is not d phi_{i} / d {names[j]} at w0 = {_show((M[i][j]))}")
+                    raise _Fail(f"matrix[{i}][{j}] is not proved equal to d phi_{i} / d {names[j]} at w0 = "
+                                f"{_show((M[i][j]))}")
         checked.append("matrix = the gradients of the functions at w0")
     if "heuristic" in report:
         if not isinstance(report["heuristic"], dict):

@@ -136,3 +136,42 @@ def test_too_many_constraints_are_refused_at_once():
 def test_a_report_at_the_variable_limit_is_decided():
     r = check_second_order_report(_k0("undetermined", g=order2.MAX_ORDER2_VARIABLES), first_order=False)
     assert not r.ok and "the basis is empty: ker M_S = {0}" in r.problems[0]
+
+
+# -- 4. a hidden zero inside a large expression: refused within the oracle's work limit ------
+HIDDEN_ZERO = "cos(2*pi/7)+cos(4*pi/7)+cos(6*pi/7)+1/2"  # exactly 0
+CABLE = ("5 - sqrt((9 - sqrt((x_1 + 5)**2 - (-(5 - x_2)**2/12 + (x_1 + 5)**2/12 + 3)**2))**2"
+         " + (-(5 - x_2)**2/12 + (x_1 + 5)**2/12)**2)")  # fig. 3d's actuator, active at (0, 0, 0)
+
+
+def test_a_hidden_zero_in_w0_is_refused_not_evaluated_for_minutes():
+    # the adversary's fig3d report with system.at[1] a disguised 0: M's entries become 18,000-node
+    # expressions whose equality with the reported ones the oracle cannot prove within MAX_BALL_WORK
+    report = {"verdict": "form-closed", "order": 2,
+              "system": {"variables": ["u_x", "x_1", "x_2"], "at": ["0", HIDDEN_ZERO, "0"],
+                         "constraints": [{"name": "contact left", "phi": "u_x - x_1"},
+                                         {"name": "contact right", "phi": "-u_x + x_2"},
+                                         {"name": "unidirectional actuator", "phi": CABLE}]},
+              "matrix": [["1", "-1", "0"], ["-1", "0", "1"], ["0", "5/8", "-5/8"]],
+              "first_order": None, "second_order": {}}
+    r = check_second_order_report(report, first_order=False)
+    assert r.problems == ("matrix[2][1] is not proved equal to d phi_2 / d x_1 at w0 = an exact expression of "
+                          f"more than {order2.MAX_INTERVAL_NODES:,} nodes",)
+    report["system"]["at"][1] = "0"  # the same point, written plainly: the matrix is proved
+    r = check_second_order_report(report, first_order=False)
+    assert any(c == "matrix = the gradients of the functions at w0" for c in r.checked), r.problems
+
+
+def test_the_oracle_stops_at_its_work_limit(monkeypatch):
+    from symclosure.verify import irrational
+
+    zero = sympy.chebyshevt(61, sympy.cos(sympy.pi / 61)) + 1  # exactly 0, degree 60: needs > 64 bits
+    assert irrational._Oracle([]).sign(zero) == 0
+    monkeypatch.setattr(irrational, "MAX_BALL_WORK", 200 * irrational._nodes([zero]))
+    assert irrational._Oracle([]).sign(zero) is None  # not determined within the limit: never a guess
+    assert irrational._Oracle([]).sign(zero + sympy.Rational(1, 10**5)) == 1  # a sign proved at 64 bits
+    assert irrational._Oracle([]).sign_nonzero(zero) is None
+    monkeypatch.setattr(order2, "MAX_INTERVAL_NODES", 10)
+    with pytest.raises(_Fail, match="not proved nonzero .*MAX_BALL_WORK = .* node-bits; no intervals beyond "
+                                    "MAX_INTERVAL_NODES = 10"):
+        order2._strict(zero, "w")
