@@ -718,9 +718,9 @@ def plot_command(args) -> int:
     else:  # a hand model file: M at the configuration (no constraint functions, so no neighbours)
         from symclosure.core.certificate import Undecided
         from symclosure.core.dispatch import certify
-        from symclosure.model.modelfile import load, parse_assignments
+        from symclosure.model.modelfile import load, parse_assignments, parse_parameters
 
-        model = load(args.file, parse_assignments(getattr(args, "param", []), f"{args.file}: --param") or None)
+        model = load(args.file, parse_parameters(getattr(args, "param", None), args.file))
         assignments = parse_assignments(args.at, f"{args.file}: --at")
         scene = _naming(args.file, grasp_scene, model, assignments)  # proves the --at values first
         gm = model.matrix

@@ -33,14 +33,14 @@ def add_param(parser) -> None:
 
 
 def parameters(args, path) -> dict | None:
-    """The ``--param`` overrides as name -> exact text, or None when none is given (errors name ``path``).
+    """The ``--param`` overrides of ``args`` (:func:`symclosure.model.modelfile.parse_parameters`).
 
     >>> from argparse import Namespace
     >>> parameters(Namespace(param=["w=3/2,r=1"]), "hand.toml"), parameters(Namespace(param=[]), "hand.toml")
     ({'w': '3/2', 'r': '1'}, None)
     """
-    if not getattr(args, "param", None):
+    if not getattr(args, "param", None):  # the model reader is loaded only when there is something to read
         return None
-    from symclosure.model.modelfile import parse_assignments
+    from symclosure.model.modelfile import parse_parameters
 
-    return parse_assignments(args.param, f"{path}: --param")
+    return parse_parameters(args.param, path)

@@ -797,9 +797,9 @@ def write_derivation(path, model, configuration=None, fragment: bool = False) ->
 
 def derive_command(args) -> int:
     """``symclosure derive``: write the derivation; InputError for bad input (the CLI prints it)."""
-    from symclosure.model.modelfile import load, parse_assignments
+    from symclosure.model.modelfile import load, parse_assignments, parse_parameters
 
-    model = load(args.model, parse_assignments(getattr(args, "param", []), f"{args.model}: --param") or None)
+    model = load(args.model, parse_parameters(getattr(args, "param", None), args.model))
     at = parse_assignments(args.at, f"{args.model}: --at")
     write_derivation(args.output, model, at, args.fragment)
     print(f"wrote {args.output}")

@@ -19,7 +19,7 @@ import sympy
 
 from symclosure.errors import InputError
 from symclosure.exact.parse import clip
-from symclosure.model.modelfile import Model, load, parse_assignments
+from symclosure.model.modelfile import Model, load, parse_assignments, parse_parameters
 
 __all__ = [
     "FingerForces",
@@ -44,11 +44,6 @@ def is_model_file(path: str) -> bool:
 def _configuration(model: Model, at) -> dict:
     """The model's configuration updated by the ``--at`` strings (errors name the file)."""
     return model.configuration_with(parse_assignments(at, f"{model.path}: --at" if model.path else "--at"))
-
-
-def _parameters(args) -> dict | None:
-    """The ``--param`` overrides of a command (name -> exact text), None when there are none."""
-    return parse_assignments(getattr(args, "param", []), f"{args.file}: --param") or None
 
 
 def _naming(path, exc: InputError) -> InputError:
@@ -122,7 +117,7 @@ def _angle_text(v) -> str:
 
 def show_command(args) -> int:
     """``symclosure show``: print the derived P, J, S, K, palm rows and M, symbolic then at the configuration."""
-    model = load(args.file, _parameters(args))
+    model = load(args.file, parse_parameters(getattr(args, "param", None), args.file))
     gm = model.matrix
     out = [f"{args.file}: {model.name}"]
     if model.source:
@@ -423,7 +418,7 @@ def forces_command(args) -> int:
     """
     from symclosure.model.forces import forces_report
 
-    params = _parameters(args)
+    params = parse_parameters(getattr(args, "param", None), args.file)
     results = model_forces(args.file, args.at, args.torques, args.finger, params)
     model = load(args.file, params)
     out = [f"{args.file}: {model.name}", f"contact forces {_FORCES_EQ}; f_i < 0: the phalanx would have to pull, "

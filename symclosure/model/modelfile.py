@@ -70,6 +70,7 @@ __all__ = [
     "load",
     "loads",
     "parse_assignments",
+    "parse_parameters",
 ]
 
 _TOP = {"model", "parameters", "object", "definitions", "fingers", "contacts", "transmission", "configuration"}
@@ -609,6 +610,15 @@ def _four_bar(r: _Reader, fb: dict, key: str, fingers: dict, configuration: dict
             raise r.err(key, str(exc)) from None
     return FingerDrive(r.string(fb["from"], f"{key}.from"), fname, "four_bar", model,
                        {str(p): c for p, c in zip(psi, cranks)}, assembly)
+
+
+def parse_parameters(items, path) -> dict[str, str] | None:
+    """The ``--param NAME=VALUE`` overrides of a command on model ``path`` (errors name it), None when none.
+
+    >>> parse_parameters(["w=3/2,r=1"], "hand.toml"), parse_parameters([], "hand.toml")
+    ({'w': '3/2', 'r': '1'}, None)
+    """
+    return parse_assignments(items, f"{path}: --param") if items else None
 
 
 def parse_assignments(items, where: str = "--at") -> dict[str, str]:

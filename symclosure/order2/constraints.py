@@ -271,20 +271,14 @@ def _jet(e, index, values, memo):
         out = (values[e], {k: sympy.Integer(1)}, {})
     elif not (e.free_symbols & values.keys()):
         out = (e, {}, {})
-    elif e.is_Add:
+    elif e.is_Add or e.is_Mul:  # sums add jets, products by Leibniz' rule
+        combine = _add if e.is_Add else _mul
         out = _jet(e.args[0], index, values, memo)
         for a in e.args[1:]:
             ja = _jet(a, index, values, memo)
             if out is None or ja is None:
                 return None
-            out = _add(out, ja)
-    elif e.is_Mul:
-        out = _jet(e.args[0], index, values, memo)
-        for a in e.args[1:]:
-            ja = _jet(a, index, values, memo)
-            if out is None or ja is None:
-                return None
-            out = _mul(out, ja)
+            out = combine(out, ja)
     elif e.is_Pow and not (e.exp.free_symbols & values.keys()):
         ju = _jet(e.base, index, values, memo)
         if ju is None:

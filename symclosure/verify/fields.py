@@ -73,22 +73,19 @@ def check_model(model) -> str | None:
             return f"model.{key} must be a string of at most {_TEXT_CHARS:,} characters"
     if not isinstance(model["sha256"], str) or not _SHA256.fullmatch(model["sha256"]):
         return "model.sha256 must be 64 lowercase hexadecimal digits (the sha256 of the model file)"
-    conf = model["configuration"]
-    if not isinstance(conf, dict) or len(conf) > MAX_CONFIGURATION_ENTRIES:
-        return f"model.configuration must be an object of at most {MAX_CONFIGURATION_ENTRIES:,} coordinates"
-    for name, value in conf.items():
+    return (_exact_table(model["configuration"], "configuration", "coordinate", '"1/2", "30deg"')
+            or _exact_table(model.get("parameters", {}), "parameters", "parameter", '"3/2"'))
+
+
+def _exact_table(table, key: str, noun: str, example: str) -> str | None:
+    """The first problem with ``model.<key>``, an object of names to exact values as text, or None."""
+    if not isinstance(table, dict) or len(table) > MAX_CONFIGURATION_ENTRIES:
+        return f"model.{key} must be an object of at most {MAX_CONFIGURATION_ENTRIES:,} {noun}s"
+    for name, value in table.items():
         if not _IDENT.fullmatch(name) or len(name) > 200:
-            return f"model.configuration has the key {echo(name)}; expected a coordinate name (letters, digits, _)"
+            return f"model.{key} has the key {echo(name)}; expected a {noun} name (letters, digits, _)"
         if not isinstance(value, str) or not value.strip() or len(value) > MAX_ENTRY_CHARS:
-            return f"model.configuration.{name} must be an exact value as a non-empty string (e.g. \"1/2\", \"30deg\")"
-    params = model.get("parameters", {})
-    if not isinstance(params, dict) or len(params) > MAX_CONFIGURATION_ENTRIES:
-        return f"model.parameters must be an object of at most {MAX_CONFIGURATION_ENTRIES:,} parameters"
-    for name, value in params.items():
-        if not _IDENT.fullmatch(name) or len(name) > 200:
-            return f"model.parameters has the key {echo(name)}; expected a parameter name (letters, digits, _)"
-        if not isinstance(value, str) or not value.strip() or len(value) > MAX_ENTRY_CHARS:
-            return f"model.parameters.{name} must be an exact value as a non-empty string (e.g. \"3/2\")"
+            return f"model.{key}.{name} must be an exact value as a non-empty string (e.g. {example})"
     return None
 
 

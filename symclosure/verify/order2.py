@@ -125,6 +125,7 @@ class _TooBig(Exception):
     pass
 
 
+# Deliberate twin of symclosure/exact/sign.py _expansion_terms (the verifier shares no code with the solver).
 def _terms(e) -> int:
     """An upper bound on the number of terms of ``sympy.expand(e)``; _TooBig beyond MAX_EXPANSION_TERMS."""
     if e.is_Add:
