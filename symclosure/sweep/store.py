@@ -25,7 +25,7 @@ from pathlib import Path
 
 from symclosure.errors import InputError
 
-__all__ = ["ChunkStore", "atomic_write", "check_row", "chunk_size", "table"]
+__all__ = ["ChunkStore", "atomic_write", "check_row", "chunk_size", "point_system", "table"]
 
 #: the manifest's format version (2: reports embed M, resumed chunks are re-verified)
 VERSION = 2
@@ -205,7 +205,8 @@ def check_row(spec, row, line: str, reverify: bool = True) -> str | None:
     the row's; the embedded M equal to the model's M at the point (derived again,
     :func:`symclosure.sweep.point.point_matrix`); and each verdict re-verified by
     :mod:`symclosure.verify` (order 1 against the embedded M, eq. 36-38; order 2
-    from its own certificate, §V; the margin by
+    against the model's constraint functions at the point, :func:`point_system`, its
+    matrix and first-order M being the verified M, §V; the margin by
     :func:`symclosure.verify.margin.check_margin`); ``reverify=False`` stops before M and the verifier.
     """
     from symclosure.sweep.point import STATUSES
@@ -306,9 +307,17 @@ def _evidence(spec, row, report) -> str | None:
     if row["order"] == 2:
         if not isinstance(second, dict) or second.get("verdict") != status:
             return f"its second-order report does not give {status}"
-        chk = check_second_order_report(second)
+        problem = _tied_to_first_order(second, M)
+        if problem:
+            return problem
+        try:  # the functions of the model at the plan's point (derivation code), as check --model does
+            system = point_system(spec, row["index"])
+        except SymclosureError as exc:
+            return f"it claims an order-2 verdict, but the model has no constraint functions at this point ({exc})"[:400]
+        chk = check_second_order_report(second, system)
         if not chk.ok:
-            return ("its second-order certificate fails the independent verifier: " + "; ".join(chk.problems))[:400]
+            return ("its second-order certificate fails the independent verifier against the model's constraint "
+                    "functions at this point: " + "; ".join(chk.problems))[:400]
     if row["margin"] is None:
         return None
     if not isinstance(margin, dict) or margin.get("value") != row["margin"]:
@@ -319,6 +328,45 @@ def _evidence(spec, row, report) -> str | None:
     if not chk.ok:
         return ("its margin fails the independent verifier: " + "; ".join(chk.problems))[:400]
     return None
+
+
+def _tied_to_first_order(second: dict, M) -> str | None:
+    """What ties the order-2 report to the verified first-order M is missing or differs, or None.
+
+    Its ``matrix`` (the gradients at w0, eq. 34) and the M of its own ``first_order`` certificate
+    (undetermined, eq. 38) must both be the first-order M just verified against the model.
+    """
+    from symclosure.verify.fields import embedded_matrix, same_matrix
+
+    if not isinstance(second.get("matrix"), list):
+        return "its second-order report has no matrix (the gradients at w0) to tie it to the first-order M"
+    differ = same_matrix(second["matrix"], M)
+    if differ:
+        return f"its second-order report's matrix is not the verified first-order M ({differ})"
+    fo = second.get("first_order")
+    if not isinstance(fo, dict) or fo.get("verdict") != "undetermined":
+        return "its second-order report has no undetermined first-order certificate (eq. 38)"
+    try:
+        differ = same_matrix(embedded_matrix(fo), M)
+    except ValueError as exc:
+        return f"its second-order report's first-order certificate: {exc}"
+    if differ:
+        return f"its second-order report's first-order M is not the verified first-order M ({differ})"
+    return None
+
+
+def point_system(spec, i: int) -> dict:
+    """The constraint functions of the model at point ``i`` (:func:`~symclosure.order2.from_model.system_from_model`).
+
+    As ``{"variables", "constraints", "at"}``, what :func:`symclosure.verify.order2.check_second_order_report`
+    compares a resumed order-2 report with (the model and configuration of
+    :func:`symclosure.sweep.point.point_matrix`); InputError if the model has none there.
+    """
+    from symclosure.order2.from_model import system_from_model
+    from symclosure.sweep.point import _setup
+
+    model, assignments, _, _ = _setup(spec, i, {"model": {}})
+    return system_from_model(model, assignments).to_json()
 
 
 def table(rows: list, axes) -> "pandas.DataFrame":  # noqa: F821
