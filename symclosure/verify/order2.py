@@ -18,7 +18,8 @@ mpmath interval arithmetic at increasing precision. Claims:
 * order 2: :math:`\\lambda \\ge 0`, :math:`\\lambda \\ne 0`, :math:`\\lambda^T M = 0`;
   the basis Z satisfies :math:`M_S Z = 0` on the support S of
   :math:`\\lambda` and has ``g - rank M_S`` independent columns (so it spans
-  :math:`\\ker M_S`, which holds every first-order free motion); the reduced
+  :math:`\\ker M_S`, which holds every first-order free motion: two rank lower
+  bounds, each one minor proved nonzero by an Arb ball, :func:`_rank_at_least`); the reduced
   form :math:`Z^T (\\sum \\lambda_i \\nabla^2\\varphi_i) Z` and its leading
   principal minors are as reported, with the reported signs;
 * ``form-closed``: the signs alternate, :math:`(-1)^k D_k > 0` (negative definite);
@@ -58,14 +59,16 @@ from dataclasses import dataclass
 
 import mpmath
 import sympy
+from flint import arb, arb_mat
 from sympy.polys.polyerrors import PolynomialError
 
 from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, parse
 from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
-from symclosure.verify.irrational import LIMIT_BITS, MAX_BALL_WORK, _nodes, _Oracle
+from symclosure.verify.irrational import (LIMIT_BITS, MAX_BALL_WORK, _at, _ball, _hb, _nodes, _NotAlgebraic, _Oracle,
+                                          _pivots, _zero_bits)
 
-__all__ = ["MAX_EXPANSION_TERMS", "MAX_INTERVAL_NODES", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES",
+__all__ = ["MAX_ELIMINATION_NODES", "MAX_EXACT_MINOR", "MAX_EXPANSION_TERMS", "MAX_INTERVAL_NODES", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES",
            "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck",
            "check_second_order_report", "system_functions"]
 
@@ -105,6 +108,14 @@ MAX_ORDER2_CONSTRAINTS = 64
 MAX_INTERVAL_NODES = 2_000
 #: Most characters of a free-text field (``reason``, ``notes``, ``system.name``).
 MAX_TEXT_CHARS = 100_000
+#: Most expression nodes that the exact elimination (``_rank``, the fallback of the rank bounds by minors)
+#: expands, summed over its row operations: beyond it a rank is refused (a 6 x 6 basis of entries
+#: a + b sqrt(p) took sympy 10 s to eliminate, a 10 x 10 one 66 s; this limit stops them within about 1 s).
+MAX_ELIMINATION_NODES = 2_000
+#: Largest leading principal minor of the reduced form that is expanded by sympy (``Matrix.det``) when
+#: Arb balls and the separation bound do not prove its value (a non-algebraic zero, say); beyond it the
+#: minor is refused (a 6 x 6 determinant of entries in Q(sqrt 2, sqrt 3, sqrt 5) took sympy 12 s).
+MAX_EXACT_MINOR = 4
 
 _REPORT_KEYS = {"verdict", "order", "reason", "system", "matrix", "first_order", "second_order", "notes",
                 "heuristic", "model"}
@@ -436,20 +447,254 @@ def _zero(e, what: str) -> bool:
 
 
 def _rank(rows, what: str) -> int:
+    """The exact rank, by division-free Gaussian elimination with pivots proved nonzero (:func:`_sign`).
+
+    Row i becomes ``p * row_i - a_ic * row_r`` (p the pivot, proved nonzero: an invertible row operation), so
+    the entries stay sums and products of the input, expanded. The expression nodes that the elimination
+    expands, summed, are bounded by MAX_ELIMINATION_NODES; beyond it the rank is refused, not computed for
+    minutes. The checker's rank bounds (:func:`_rank_at_least`, :func:`_rank_exactly`) need no elimination:
+    it is only their fallback (a non-algebraic zero, say).
+    """
     A = [list(r) for r in rows]
     if not A:
         return 0
-    r, ncols = 0, len(A[0])
+    r, ncols, work = 0, len(A[0]), 0
     for c in range(ncols):
         piv = next((i for i in range(r, len(A)) if not _zero(A[i][c], what)), None)
         if piv is None:
             continue
         A[r], A[piv] = A[piv], A[r]
+        p = A[r][c]  # proved nonzero
         for i in range(r + 1, len(A)):
-            f = A[i][c] / A[r][c]  # the pivot is proved nonzero
-            A[i] = [_expand(a - f * b) for a, b in zip(A[i], A[r])]
+            f = A[i][c]
+            new = [p * a - f * b for a, b in zip(A[i], A[r])]
+            work += _nodes(new)
+            if work > MAX_ELIMINATION_NODES:
+                raise _Fail(f"{what}: the exact elimination passes MAX_ELIMINATION_NODES = "
+                            f"{MAX_ELIMINATION_NODES:,} expression nodes; the rank is not proved")
+            A[i] = [_expand(x) for x in new]
         r += 1
     return r
+
+
+# -- rank bounds by minors: Arb balls prove a minor nonzero, floats only choose it ------------------------------
+def _mids(rows) -> list:
+    """Float midpoints of the entries' Arb balls: they only *propose* which minor to prove (NaN: 0.0)."""
+    out = []
+    for row in rows:
+        vals = []
+        for x in row:
+            try:
+                v = float(_at(128, lambda x=x: _ball(x)).mid())
+            except Exception:  # noqa: BLE001 - a function Arb cannot enclose: propose nothing from it
+                v = 0.0
+            vals.append(v if math.isfinite(v) else 0.0)
+        out.append(vals)
+    return out
+
+
+def _berkowitz(B):
+    """det of the square matrix of Arb balls B, division-free (Samuelson-Berkowitz, O(n^4) ball operations).
+
+    Arb's own ``arb_mat.det`` returns a Hadamard-wide ball for a singular matrix at any precision; without
+    divisions the ball of a zero determinant shrinks with the precision, so a zero can be proved.
+    The coefficients of det(x I - B_r) are built from those of B_(r-1) by a Toeplitz product; det B is
+    (-1)^n times the constant one.
+    """
+    n = len(B)
+    C = [arb(1), -B[0][0]]
+    for r in range(1, n):
+        R, v, a = B[r][:r], [B[i][r] for i in range(r)], B[r][r]
+        T = [arb(1), -a]
+        for step in range(r):
+            T.append(-sum((R[j] * v[j] for j in range(r)), arb(0)))
+            if step < r - 1:
+                v = [sum((B[i][j] * v[j] for j in range(r)), arb(0)) for i in range(r)]
+        C = [sum((T[i - j] * C[j] for j in range(max(0, i - r - 1), min(i, r) + 1)), arb(0)) for i in range(r + 2)]
+    return C[n] * (-1) ** n
+
+
+def _zero_bits_of(A, c=0):
+    """Bits b such that a nonzero det(A) - c has |det(A) - c| > 2^-b, or None (not algebraic of degree
+    <= MAX_ALGEBRAIC_DEGREE, or a bound beyond the oracle's). Row i times L_i (the product of its
+    denominator bounds, ``irrational._hb``) is a row of algebraic integers, so det(A) = A_d / N_d with
+    N_d <= prod L_i and every conjugate of A_d at most H = prod_i ||L_i row_i|| (Hadamard, on each
+    conjugate matrix); with c = A_c / N_c, det(A) - c = (A_d N_c - A_c N_d) / (N_d N_c), an algebraic
+    integer over a denominator <= N_d N_c whose conjugates are <= H N_c + U_c N_d: a nonzero value is
+    at least 1 / (N_d N_c (H N_c + U_c N_d)^(D-1)) in absolute value (its norm is a nonzero integer)."""
+    c = sympy.sympify(c)
+    D = _Oracle._field_degree([x for row in A for x in row] + [c])
+    if D is None or D > MAX_ALGEBRAIC_DEGREE:
+        return None
+
+    def bound():
+        H, N = arb(1), 1
+        for row in A:
+            hb = [_hb(x, D) for x in row]
+            L = math.prod(n for _u, n in hb)
+            H *= sum(((u * (L // n)) ** 2 for u, n in hb), arb(0)).sqrt()
+            N *= L
+            if N.bit_length() > 4 * LIMIT_BITS:  # no zero is provable at LIMIT_BITS bits anyway
+                raise _NotAlgebraic("a denominator bound beyond 4 LIMIT_BITS bits")
+        uc, nc = _hb(c, D)
+        return _zero_bits(arb((H * nc + uc * N).upper()), N * nc, D)
+    try:
+        return _at(64, bound)
+    except _NotAlgebraic:
+        return None
+
+
+def _det_sign(A, c=0) -> int | None:
+    """The sign of det(A) - c (A square, entries and c numbers proved defined), or None when not proved.
+
+    +1 or -1 when an Arb ball of det(A) - c excludes 0 (:meth:`irrational._Oracle._loop`, within
+    MAX_BALL_WORK). 0 when the entries and c are algebraic and a finite ball (:func:`_berkowitz`) is
+    narrower than the separation bound (:func:`_zero_bits_of`).
+    """
+    c = sympy.sympify(c)
+    k = len(A)
+    flat = [x for row in A for x in row]
+    bits = _zero_bits_of(A, c)
+
+    def ball():
+        balls = [_ball(x) for x in flat]
+        det = arb_mat(k, k, balls).det() if k else arb(1)
+        if bits is not None and k and not (det > 0 or det < 0):
+            det = _berkowitz([balls[i * k:(i + 1) * k] for i in range(k)])
+        return det - _ball(c)
+    try:
+        return _Oracle([])._loop(ball, bits, _nodes(flat + [c]) + k**4)
+    except Exception:  # noqa: BLE001 - a function Arb cannot enclose: not proved
+        return None
+
+
+def _rank_at_least(rows, r: int, what: str) -> None:
+    """Prove rank(rows) >= r: one r x r minor proved nonzero (:func:`_det_sign`), else _Fail.
+
+    A nonzero r-minor means r independent rows, so rank >= r: this is sound whatever the floats that
+    chose it (:func:`irrational._pivots`, complete pivoting on midpoints) say. When the proposed minor is not
+    proved nonzero, the exact elimination (:func:`_rank`, bounded by MAX_ELIMINATION_NODES) decides;
+    when neither proves it, the claim is refused ("cannot prove ... >= r"), never accepted.
+    """
+    A = [list(row) for row in rows]
+    if r <= 0:
+        return
+    ncols = len(A[0]) if A else 0
+    if r > min(len(A), ncols):
+        raise _Fail(f"cannot prove {what} >= {r}: the matrix is {len(A)} x {ncols}")
+    I, J = _pivots(_mids(A), r)
+    if len(I) == r and _det_sign([[A[i][j] for j in J] for i in I]) in (1, -1):
+        return
+    try:
+        exact = _rank(A, what)
+    except _Fail as exc:
+        raise _Fail(f"cannot prove {what} >= {r}: no {r} x {r} minor proved nonzero by Arb balls "
+                    f"(MAX_BALL_WORK = {MAX_BALL_WORK:,} node-bits), and {exc}") from None
+    if exact < r:
+        raise _Fail(f"cannot prove {what} >= {r}: it is {exact}")
+
+
+def _float_rank(F) -> int:
+    """A float estimate of the rank (complete pivoting, relative tolerance 1e-9): it only proposes r."""
+    A = [list(row) for row in F]
+    top = max((abs(x) for row in A for x in row), default=0.0)
+    used_r, used_c, r = set(), set(), 0
+    while True:
+        best = max(((abs(A[i][j]), i, j) for i in range(len(A)) if i not in used_r
+                    for j in range(len(A[0])) if j not in used_c), default=(0.0, -1, -1))
+        if best[0] <= 1e-9 * top or best[0] == 0.0:
+            return r
+        _, p, q = best
+        used_r.add(p)
+        used_c.add(q)
+        r += 1
+        for i in range(len(A)):
+            if i not in used_r:
+                f = A[i][q] / A[p][q]
+                A[i] = [a - f * b for a, b in zip(A[i], A[p])]
+
+
+def _rank_exactly(rows, what: str) -> int:
+    """The exact rank r: an r x r minor proved nonzero and every (r+1)-minor bordering it proved zero.
+
+    Bordering theorem: if a minor A_11 of size r is nonzero and every minor of size r + 1 containing it is
+    zero, every other row is a combination of its rows, so rank = r. The bordered minor of row b and
+    column c is +-det(A_11) S_bc, S = A_22 - A_21 A_11^-1 A_12 the Schur complement (one ball solve for
+    all of them); it is proved zero when its ball is narrower than its separation bound
+    (:func:`_zero_bits_of`). Floats only propose r and the minor. When a proposed minor or a zero is not
+    proved, the bounded exact elimination (:func:`_rank`) decides, or the rank is refused.
+    """
+    A = [list(row) for row in rows]
+    if not A or not A[0]:
+        return 0
+    m, n = len(A), len(A[0])
+    F = _mids(A)
+    r = _float_rank(F)
+    I, J = _pivots(F, r) if r else ([], [])
+    if len(I) == r and (r == 0 or _det_sign([[A[i][j] for j in J] for i in I]) in (1, -1)):
+        Ib, Jc = [b for b in range(m) if b not in I], [c for c in range(n) if c not in J]
+        pairs = [(b, c) for b in Ib for c in Jc]
+        bits = {}
+        for b, c in pairs:
+            bits[b, c] = _zero_bits_of([[A[i][j] for j in sorted(J + [c])] for i in sorted(I + [b])])
+        if None not in bits.values() and _schur_zero(A, I, J, Ib, Jc, bits):
+            return r
+    return _rank(A, what)
+
+
+def _schur_zero(A, I, J, Ib, Jc, bits) -> bool:
+    """Every bordered minor det(A_11) S_bc proved zero by balls within its bits (precision doubling, at
+    most MAX_BALL_WORK node-bits in all); False when one is not proved (or is proved nonzero)."""
+    if not Ib or not Jc:
+        return True
+    r = len(I)
+    nodes = _nodes([x for row in A for x in row]) + (r + len(Ib)) * (r + len(Jc)) * max(r, 1)
+    top = min(LIMIT_BITS, max(4096, 2 * max(bits.values()) + 128))
+    prec, work, todo = 64, 0, set(bits)
+    while prec <= top and todo:
+        work += nodes * prec
+        if work > MAX_BALL_WORK and prec > 64:
+            return False
+
+        def step():
+            ball = [[_ball(x) for x in row] for row in A]
+            if r:
+                A11 = arb_mat(r, r, [ball[i][j] for i in I for j in J])
+                X = A11.solve(arb_mat(r, len(Jc), [ball[i][c] for i in I for c in Jc]))
+                d = A11.det()
+            out = {}
+            for b, c in todo:
+                x = ball[b][c]
+                if r:
+                    x = (x - sum((ball[b][J[t]] * X[t, Jc.index(c)] for t in range(r)), arb(0))) * d
+                out[b, c] = x
+            return out
+        try:
+            vals = _at(prec, step)
+        except Exception:  # noqa: BLE001 - a singular ball solve or a function Arb cannot enclose
+            return False
+        for key, x in vals.items():
+            if x > 0 or x < 0:
+                return False  # a nonzero bordered minor: the float rank was too low
+            if x.is_finite() and _at(prec, lambda x=x: x.abs_upper() < arb(2) ** (-bits[key])):
+                todo.discard(key)
+        prec *= 2
+    return not todo
+
+
+def _minor(R, m: int, c) -> int:
+    """The sign of D_m - c, D_m the leading principal m-minor of R: by Arb balls and the separation bound
+    (:func:`_det_sign`), else (a non-algebraic zero, say) by sympy's exact determinant for m <= MAX_EXACT_MINOR
+    and the exact sign (:func:`_sign`); else refused."""
+    A = [row[:m] for row in R[:m]]
+    s = _det_sign(A, c)
+    if s is not None:
+        return s
+    if m > MAX_EXACT_MINOR:
+        raise _Fail(f"minor {m}: the sign of (minor - {_show(c)}) is not proved by Arb balls (MAX_BALL_WORK = "
+                    f"{MAX_BALL_WORK:,} node-bits), and an exact determinant of size {m} is beyond MAX_EXACT_MINOR "
+                    f"= {MAX_EXACT_MINOR}")
+    return _sign(_expand(sympy.Matrix(A).det(method="berkowitz") - c), f"minor {m}")
 
 
 def _list(obj, what, length=None):
@@ -614,17 +859,30 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     checked.append("weights >= 0, nonzero, weights^T M = 0: no strict first-order motion (Gordan)")
     S = [i for i in range(n) if signs[i] > 0]
     if "weights_unique" in so:
-        _unique(so["weights_unique"], fo, M, n, checked)
+        _unique(so["weights_unique"], fo, M, n, S, checked)
     Z = [[_number(x, f"basis[{k}][{j}]") for j, x in enumerate(_list(z, f"basis[{k}]", g))]
          for k, z in enumerate(_list(so.get("basis"), "basis"))]
     for k, z in enumerate(Z):
         for i in S:
             if not _zero(_expand(sum(M[i][j] * z[j] for j in range(g))), f"M z[{k}]"):
                 raise _Fail(f"basis vector {k} is not in the kernel of the weighted rows (row {rows[i]})")
-    r = _rank([M[i] for i in S], "rank M_S")
-    if len(Z) != g - r or _rank(Z, "rank Z") != len(Z):
-        raise _Fail(f"basis has {len(Z)} vectors (rank {_rank(Z, 'rank Z')}); ker M_S has dimension {g - r}")
-    checked.append(f"basis Z spans ker M_S (dimension {g - r}), which holds every first-order free motion")
+    # Z spans ker M_S, from two rank LOWER bounds, each proved by one nonzero minor (_rank_at_least):
+    # rank Z >= k (= len Z) makes the k vectors independent, and M_S Z = 0 (proved above) puts them in
+    # ker M_S, so dim ker M_S >= k; rank M_S >= g - k gives dim ker M_S = g - rank M_S <= k. Hence
+    # dim ker M_S = k and Z is a basis of it. No upper bound on a rank (no exact zero of a minor) is needed.
+    k = len(Z)
+    if k > g:
+        raise _Fail(f"basis has {k} vectors in dimension g = {g}: they cannot be independent")
+    try:
+        _rank_at_least(Z, k, "rank Z")
+    except _Fail as exc:
+        raise _Fail(f"basis: its {k} vectors are not proved independent ({exc})") from None
+    try:
+        _rank_at_least([M[i] for i in S], g - k, "rank M_S")
+    except _Fail as exc:
+        raise _Fail(f"basis has {k} vectors, but ker M_S is not proved to have dimension <= {k} ({exc})") from None
+    checked.append(f"basis Z spans ker M_S (dimension {k}: rank Z = {k} and rank M_S >= {g - k}, each by a nonzero "
+                   "minor), which holds every first-order free motion")
     Q = sympy.zeros(g, g)
     for i in S:
         Q += lam[i] * hessian(i)
@@ -638,24 +896,25 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
                                 f"{_show(_expand(Q[a, b]))}")
     Zm = sympy.Matrix(Z).T if Z else sympy.zeros(g, 0)
     R = (Zm.T * Q * Zm).applyfunc(_expand)
-    k = len(Z)
     rep = _list(so.get("reduced_form"), "reduced_form", k)
+    Rr = []  # the reported reduced form, each entry proved equal to R's: its minors are R's
     for a in range(k):
         row = _list(rep[a], f"reduced_form[{a}]", k)
+        Rr.append([_number(x, f"reduced_form[{a}][{b}]") for b, x in enumerate(row)])
         for b in range(k):
-            if not _zero(R[a, b] - _number(row[b], f"reduced_form[{a}][{b}]"), f"reduced_form[{a}][{b}]"):
+            if not _zero(R[a, b] - Rr[a][b], f"reduced_form[{a}][{b}]"):
                 raise _Fail(f"reduced_form[{a}][{b}] is not Z^T (sum weights Hess phi) Z = {_show((R[a, b]))}")
-    minors = [R[:m, :m].det() for m in range(1, k + 1)]
     claimed = _list(so.get("minor_signs"), "minor_signs", k)
-    got = [_sign(x, f"minor {m + 1}") for m, x in enumerate(minors)]
+    got = [_minor(Rr, m, 0) for m in range(1, k + 1)]
     if any(type(c) is not int for c in claimed) or list(claimed) != got:
         raise _Fail(f"leading principal minors have signs {got}, not {echo(list(claimed))}")
     for m, x in enumerate(_list(so.get("minors"), "minors", k)):
-        if not _zero(minors[m] - _number(x, f"minors[{m}]"), f"minors[{m}]"):
-            raise _Fail(f"minor {m + 1} is {_show((minors[m]))}, not {echo(x)}")
+        d = _minor(Rr, m + 1, _number(x, f"minors[{m}]"))
+        if d != 0:
+            raise _Fail(f"minor {m + 1} is not {echo(x)}: it is {'larger' if d > 0 else 'smaller'} (proved)")
     checked.append(f"reduced form and its leading principal minors recomputed (signs {got})")
     if "inertia" in so:
-        _inertia(so["inertia"], R, k, checked)
+        _inertia(so["inertia"], Rr, got, checked)
     escape = so.get("escape")
     if k == 0:  # ker M_S = {0}: M v >= 0 gives (M v)_S >= 0 with weights_S^T (M v)_S = 0, so (M v)_S = 0, v = 0
         if verdict != "form-closed":
@@ -687,45 +946,72 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
         checked.append("undetermined at order 2: the reduced form is not negative definite (a claim of no proof)")
 
 
-def _unique(claim, fo, M, n, checked):
-    """weights_unique: the left kernel of M_E (E the first-order equality rows) has dimension 1, or not."""
+def _unique(claim, fo, M, n, S, checked):
+    """weights_unique: the left kernel of M_E (E the first-order equality rows) has dimension 1, or not.
+
+    Its dimension is |E| - rank M_E. ``true``: rank M_E >= |E| - 1 by one nonzero minor
+    (:func:`_rank_at_least`), and the checked weights (lambda^T M = 0, support S inside E) are a nonzero
+    vector of that left kernel, so rank M_E <= |E| - 1: the dimension is exactly 1. ``false``: the exact
+    rank (:func:`_rank_exactly`: a nonzero minor and zero bordered minors, or the bounded elimination)
+    must leave a dimension other than 1.
+    """
     if not isinstance(claim, bool):
         raise _Fail(f"weights_unique must be true or false, not {echo(claim)}")
     E = fo.get("equality_rows") if isinstance(fo, dict) else None
     if not isinstance(E, list) or not E:
         raise _Fail("weights_unique needs the first-order equality_rows")
     E = sorted({_index(i, n, "first_order.equality_rows[...]") for i in E})
-    nullity = len(E) - _rank([[M[i][j] for i in E] for j in range(len(M[0]))], "rank M_E")
+    ME = [M[i] for i in E]
+    if claim and set(S) <= set(E):
+        try:
+            _rank_at_least(ME, len(E) - 1, "rank M_E")
+        except _Fail as exc:
+            raise _Fail(f"weights_unique is true, but {{mu : mu^T M_E = 0}} is not proved to have dimension <= 1 "
+                        f"({exc})") from None
+        nullity = 1
+    else:
+        nullity = len(E) - _rank_exactly(ME, "rank M_E")
     if claim != (nullity == 1):
         raise _Fail(f"weights_unique is {str(claim).lower()}, but {{mu : mu^T M_E = 0}} has dimension {nullity}")
     checked.append(f"weights_unique = {str(claim).lower()}: the left kernel of M_E has dimension {nullity}")
 
 
-def _inertia(obj, R, k, checked):
-    """Numbers of positive, zero and negative eigenvalues of the symmetric R, by Descartes' rule.
+def _inertia(obj, R, minor_signs, checked):
+    """Numbers of positive, zero and negative eigenvalues of the symmetric R (k x k).
 
-    The characteristic polynomial of a real symmetric matrix has only real
-    roots, so the sign changes of its coefficients count the positive roots
-    exactly (and those of p(-x) the negative ones).
+    Every leading principal minor D_m nonzero (their signs proved): Jacobi's rule, R = L diag(D_m / D_(m-1))
+    L^T with D_0 = 1, so by Sylvester's law of inertia the negative eigenvalues are the sign changes of
+    1, D_1, ..., D_k, and none is zero. Otherwise (k <= MAX_EXACT_MINOR) Descartes' rule: the characteristic
+    polynomial of a real symmetric matrix has only real roots, so the sign changes of its coefficients
+    count the positive roots exactly (and those of p(-x) the negative ones).
     """
     if not isinstance(obj, dict) or set(obj) != {"positive", "zero", "negative"} or \
             any(type(v) is not int for v in obj.values()):
         raise _Fail("inertia must be an object with integer 'positive', 'zero' and 'negative'")
-    x = sympy.Symbol("x")
-    coeffs = sympy.Poly(R.charpoly(x).as_expr(), x).all_coeffs() if k else [sympy.Integer(1)]
-    signs = [_sign(_expand(c), "a coefficient of the characteristic polynomial") for c in coeffs]
-    zero = next((m for m, s in enumerate(reversed(signs)) if s != 0), 0)
+    k = len(R)
 
     def changes(seq):
         seq = [s for s in seq if s != 0]
         return sum(1 for a, b in zip(seq, seq[1:]) if a != b)
 
-    pos = changes(signs)
-    neg = changes([s * (-1) ** (len(signs) - 1 - m) for m, s in enumerate(signs)])
+    if all(s != 0 for s in minor_signs):
+        neg = changes([1, *minor_signs])
+        pos, zero, rule = k - neg, 0, "Jacobi"
+    else:
+        if k > MAX_EXACT_MINOR:
+            raise _Fail(f"inertia: a leading minor of the reduced form is 0, and its characteristic polynomial of "
+                        f"degree {k} is beyond MAX_EXACT_MINOR = {MAX_EXACT_MINOR}")
+        x = sympy.Symbol("x")
+        coeffs = sympy.Poly(sympy.Matrix(R).charpoly(x).as_expr(), x).all_coeffs()
+        signs = [_sign(_expand(c), "a coefficient of the characteristic polynomial") for c in coeffs]
+        zero = next((m for m, s in enumerate(reversed(signs)) if s != 0), 0)
+        pos = changes(signs)
+        neg = changes([s * (-1) ** (len(signs) - 1 - m) for m, s in enumerate(signs)])
+        rule = "Descartes"
     if (obj["positive"], obj["zero"], obj["negative"]) != (pos, zero, neg):
         raise _Fail(f"inertia is {obj}, but the reduced form has {pos} positive, {zero} zero and {neg} negative "
                     "eigenvalues")
-    checked.append(f"inertia of the reduced form: {pos} positive, {zero} zero, {neg} negative (Descartes)")
+    checked.append(f"inertia of the reduced form: {pos} positive, {zero} zero, {neg} negative ({rule})")
 
 
 def _escape(esc, phis, X, w0, rows, checked):
