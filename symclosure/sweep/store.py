@@ -273,10 +273,12 @@ def _evidence(spec, row, report) -> str | None:
     from symclosure.verify.rational import check_report
 
     status, margin = row["status"], report.get("margin")
-    if status not in _VERDICTS:  # infeasible, undecided: no verdict claimed, so none to verify
-        if row["margin"] is not None:
-            return f"a margin with status {status}"
-        return None
+    if status not in _VERDICTS and row["margin"] is not None:
+        return f"a margin with status {status}"
+    if status not in _VERDICTS or (status == "undetermined" and row["order"] == 1 and spec.order == 2):
+        problem = _recomputed(spec, row)  # no (order-2) verdict claimed: no certificate, so the point is redone
+        if problem or status not in _VERDICTS:
+            return problem
     first = report.get("first_order")
     if not isinstance(first, dict):
         return "its report has no first-order certificate"
@@ -327,6 +329,20 @@ def _evidence(spec, row, report) -> str | None:
     chk = check_margin(margin)
     if not chk.ok:
         return ("its margin fails the independent verifier: " + "; ".join(chk.problems))[:400]
+    return None
+
+
+def _recomputed(spec, row) -> str | None:
+    """A row without a verdict (infeasible, undecided), or undetermined at order 1 in an ``--order 2`` sweep,
+    has no certificate of what it claims (that no M or no order-2 verdict exists at the point): the point is
+    evaluated again (:func:`symclosure.sweep.point.evaluate_point`) and must give the row's status and order."""
+    from symclosure.sweep.point import evaluate_point
+
+    fresh, _ = evaluate_point(spec, row["index"])
+    if (fresh["status"], fresh["order"]) != (row["status"], row["order"]):
+        claim = row["status"] if row["order"] is None else "undetermined at order 1 (no order-2 verdict)"
+        again = fresh["status"] + ("" if fresh["order"] is None else f" at order {fresh['order']}")
+        return f"it says {claim}, which has no certificate, and the point evaluated again is {again}"
     return None
 
 

@@ -172,3 +172,54 @@ def test_on_the_command_line_the_forgery_is_one_line_and_exit_2(sweep_dir, tmp_p
     assert len(err.splitlines()) == 1 and "Traceback" not in err, err
     assert "chunk-0000001.json: point 1:" in err and "delete chunk-0000001.json" in err, err
     assert not (tmp_path / "t.csv").exists()
+
+
+# -- rows that claim no verdict, or no order-2 verdict, carry no certificate: the point is evaluated again --
+def _forge_report(d, k, edit):
+    rp, lp = d / f"chunk-{k:07d}.json", d / f"chunk-{k:07d}.jsonl"
+    rows, rec = json.loads(rp.read_text()), json.loads(lp.read_text())
+    edit(rec["report"])
+    rep = rec["report"]
+    text = json.dumps(rep, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    rec["digest"] = hashlib.sha256(text.encode("ascii")).hexdigest()
+    rows[0].update({key: rep[key] for key in ("status", "order", "path", "reason")}, digest=rec["digest"])
+    rp.write_text(json.dumps(rows))
+    lp.write_text(json.dumps(rec) + "\n")
+
+
+def test_an_order_two_verdict_rewritten_as_undetermined_at_order_one_is_refused(sweep_dir):
+    """Adversarial finding F4: in an --order 2 sweep, 'undetermined, order 1' where order 2 decides."""
+    _forge_report(sweep_dir, 1, lambda rep: rep.update(second_order=None, status="undetermined", order=1, reason=""))
+    _refused(sweep_dir, "it says undetermined at order 1 (no order-2 verdict), which has no certificate, and the "
+                        "point evaluated again is form-closed at order 2")
+
+
+def test_a_verdict_rewritten_as_infeasible_is_refused(sweep_dir):
+    """Adversarial finding F4b: 'infeasible' (no M at the point) is a claim about the model, checked again."""
+    _forge_report(sweep_dir, 1, lambda rep: rep.update(first_order=None, second_order=None, status="infeasible",
+                                                        order=None, path=None,
+                                                        reason="the contacts do not touch the object here"))
+    _refused(sweep_dir, "it says infeasible, which has no certificate, and the point evaluated again is "
+                        "form-closed at order 2")
+
+
+def test_genuine_rows_without_a_verdict_resume(tmp_path):
+    """The jaws left at -1 and 1: u_x = -/+1/10 are infeasible, u_x = 0 form-closed at order 2."""
+    df = symclosure.sweep(MODEL, AXES, resume=tmp_path, margin=False)
+    assert df["status"].tolist() == ["infeasible", "form-closed", "infeasible"]
+    again = symclosure.sweep(MODEL, AXES, resume=tmp_path, margin=False)
+    assert list(again["digest"]) == list(df["digest"])
+    _forge_report(tmp_path, 0, lambda rep: rep.update(status="undecided", reason="forged"))
+    with pytest.raises(InputError, match=r"chunk-0000000\.json: point 0: it says undecided, which has no "
+                                         r"certificate, and the point evaluated again is infeasible"):
+        symclosure.sweep(MODEL, AXES, resume=tmp_path, margin=False)
+
+
+def test_a_genuine_undetermined_at_order_one_in_an_order_two_sweep_resumes(tmp_path):
+    """Fig. 2b places its contacts by hand: no order 2 there, so undetermined at order 1 stands."""
+    fig2b = Path(__file__).resolve().parents[2] / "derivations" / "fig2b.toml"
+    df = symclosure.sweep(fig2b, ["x_1=0..1:2"], resume=tmp_path, margin=False)
+    assert df["status"].tolist() == ["undetermined"] * 2 and df["order"].tolist() == [1, 1]
+    assert df.loc[0, "reason"].startswith("order 2 needs the contacts given by shapes")
+    again = symclosure.sweep(fig2b, ["x_1=0..1:2"], resume=tmp_path, margin=False)
+    assert list(again["digest"]) == list(df["digest"])
