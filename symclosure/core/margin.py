@@ -30,6 +30,8 @@ Fraction(-1, 1)
 
 from __future__ import annotations
 
+import functools
+import json
 import os
 import threading
 from dataclasses import dataclass
@@ -70,7 +72,7 @@ def normalised_rows(M) -> tuple[Vector, ...]:
     """
     out = []
     for row in M:
-        row = [Fraction(x) for x in row]
+        row = [x if type(x) is Fraction else Fraction(x) for x in row]
         norm = max(abs(x) for x in row)
         out.append(tuple(x / norm for x in row) if norm else tuple(row))
     return tuple(out)
@@ -112,8 +114,17 @@ class Margin:
     basis_rows: tuple | None = None
 
     def to_json(self) -> dict:
-        """The JSON form read by :func:`symclosure.verify.margin.check_margin` (numbers as strings)."""
+        """The JSON form read by :func:`symclosure.verify.margin.check_margin` (numbers as strings).
 
+        Written once per margin (printing algebraic entries is slow); each call returns a fresh copy.
+        """
+        cached = self.__dict__.get("_json_text")
+        if cached is None:
+            cached = self._json()
+            object.__setattr__(self, "_json_text", cached)  # frozen, and its fields are never changed after it is made
+        return json.loads(cached)
+
+    def _json(self) -> str:
         def conv(part):
             return {k: ([format_number(x) for x in v] if isinstance(v, tuple) else format_number(v))
                     for k, v in part.items()}
@@ -133,7 +144,7 @@ class Margin:
             out["basis_rows"] = list(self.basis_rows)
         if not all(isinstance(x, Fraction) for row in self.matrix for x in row):
             out["field"] = "algebraic"  # entries and solutions are algebraic numbers written as sympy expressions
-        return out
+        return json.dumps(out)
 
 
 # -- a small exact LP layer: maximize c.x subject to rows a.x <= b ("le") or a.x = b ("eq"), x free --
@@ -146,10 +157,23 @@ class _LP:
     eq: tuple  # bool per row
     cost: Vector
 
+    @functools.cached_property
+    def flint_rows(self) -> list:
+        """The rows as FLINT rationals, converted once (rational LPs only)."""
+        return [[_fmpq(a) for a in row] for row in self.rows]
+
 
 def _fmpq(x) -> flint.fmpq:
-    x = Fraction(x)
+    if type(x) is not Fraction:
+        if isinstance(x, flint.fmpq):
+            return x
+        x = Fraction(x)
     return flint.fmpq(x.numerator, x.denominator)
+
+
+def _float(x) -> float:
+    """A proposal's float of an exact rational (correctly rounded, as ``float(Fraction)``)."""
+    return x.numerator / x.denominator if type(x) is Fraction else float(x)
 
 
 def _dot(a, x) -> Fraction:
@@ -159,7 +183,7 @@ def _dot(a, x) -> Fraction:
 def _optimal(lp: _LP, x, z) -> bool:
     """x primal feasible, z dual feasible (A^T z = c, z >= 0 on "le" rows) and c.x = b.z, exactly (FLINT)."""
     m, nv = len(lp.rows), len(lp.cost)
-    A = flint.fmpq_mat(m, nv, [_fmpq(a) for row in lp.rows for a in row])
+    A = flint.fmpq_mat(m, nv, [a for row in lp.flint_rows for a in row])
     ax = A * flint.fmpq_mat(nv, 1, [_fmpq(v) for v in x])
     for k, (b, eq) in enumerate(zip(lp.rhs, lp.eq)):
         v, b = ax[k, 0], _fmpq(b)
@@ -193,7 +217,7 @@ def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
         return None
     m, nv = scaled.shape
     inf = highspy.kHighsInf
-    rhs = np.array([float(b) for b in lp.rhs])
+    rhs = np.array([_float(b) for b in lp.rhs])
     nz = scaled.T != 0  # column-wise
     start = np.concatenate([[0], np.cumsum(nz.sum(axis=1))]).astype(np.int32)
     index = np.nonzero(nz)[1].astype(np.int32)
@@ -201,7 +225,7 @@ def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
     h = _solver()
     h.clearModel()
     status = h.passModel(nv, m, int(len(value)), 1, 1, 0.0,  # column-wise, minimise
-                         -np.array([float(c) for c in lp.cost]), np.full(nv, -inf), np.full(nv, inf),
+                         -np.array([_float(c) for c in lp.cost]), np.full(nv, -inf), np.full(nv, inf),
                          np.where(np.array(lp.eq), rhs, -inf), rhs, start, index, value, np.zeros(nv, np.int32))
     if status == highspy.HighsStatus.kError:
         return None
@@ -218,7 +242,8 @@ def _highs_basis(lp: _LP, scaled: np.ndarray) -> list[int] | None:
 def _on_basis(lp: _LP, tight: list[int]):
     """The exact vertex and dual of the square system of the tight rows, or None if singular/not optimal."""
     nv = len(lp.cost)
-    A = flint.fmpq_mat(nv, nv, [_fmpq(a) for i in tight for a in lp.rows[i]])
+    rows = lp.flint_rows
+    A = flint.fmpq_mat(nv, nv, [a for i in tight for a in rows[i]])
     try:
         x = A.solve(flint.fmpq_mat(nv, 1, [_fmpq(lp.rhs[i]) for i in tight]))
         zt = A.transpose().solve(flint.fmpq_mat(nv, 1, [_fmpq(c) for c in lp.cost]))
@@ -249,7 +274,7 @@ def _cdd_solve(lp: _LP):
 def _solve(lp: _LP, method: str):
     """An exactly proved optimal (x, z, method label) of the LP."""
     if method == "auto":
-        A = np.array([[float(a) for a in row] for row in lp.rows], dtype=float)
+        A = np.array([[_float(a) for a in row] for row in lp.rows], dtype=float)
         tight = _highs_basis(lp, A)
         if tight is not None:
             found = _on_basis(lp, tight)
@@ -338,12 +363,15 @@ def certified_margin(M, verdict, *, method: str = "auto", verify: bool = True) -
     if method not in ("auto", "exact"):
         raise InputError(f"method must be 'auto' or 'exact', got {method!r}")
     name = _verdict_name(verdict)
-    try:
-        matrix = exact_matrix(M)
-    except UnsupportedEntryError:
-        matrix = exact_matrix(M, irrational=True)
-    rational = is_rational_matrix(matrix)
     given = verdict if hasattr(verdict, "certificate") else None  # a Certification: its motion may be reused
+    if given is not None and M is getattr(given, "matrix", None) and isinstance(M, tuple):
+        matrix = M  # the Certification's own M, already read by exact_matrix (symclosure.certify): not twice
+    else:
+        try:
+            matrix = exact_matrix(M)
+        except UnsupportedEntryError:
+            matrix = exact_matrix(M, irrational=True)
+    rational = is_rational_matrix(matrix)
     if not rational:
         return _checked(_algebraic_margin(matrix, name, given), verify)
     N = normalised_rows(matrix)
@@ -498,7 +526,18 @@ def _sgn(v) -> int:
     """The proved sign of an exact number (a Fraction, or an algebraic sympy number through THE oracle)."""
     if isinstance(v, (Fraction, int)):
         return (v > 0) - (v < 0)
+    p = getattr(v, "p", None)  # a sympy Rational (Integer, Zero, One, ...): its sign is its numerator's
+    if isinstance(p, int) and getattr(v, "is_Rational", False):
+        return (p > 0) - (p < 0)
+    from symclosure.exact import interval
     from symclosure.exact.sign import sign
+
+    try:  # the oracle's own first step: a finite Arb ball that excludes 0 proves the sign
+        b = interval.enclose(v, interval.START_PRECISION)
+    except (UnsupportedEntryError, ValueError, ZeroDivisionError, TypeError, AttributeError):
+        b = None
+    if b is not None and b.is_finite() and (b > 0 or b < 0):
+        return 1 if b > 0 else -1
 
     return sign(v, "margin")
 

@@ -6,8 +6,9 @@ become expressions in plain variables: the cosines and sines of the angles and
 the other coordinates (prismatic joints, object position). They are printed
 once into Python source whose numbers are exact:
 
-* the *rational* evaluator runs on :class:`fractions.Fraction` values; a square
-  root is taken only if it is exact, any other function makes it give way to
+* the *rational* evaluator runs on FLINT's ``fmpq`` (GMP rationals, about 7 times
+  faster than :class:`fractions.Fraction`; the result is returned as Fractions); a
+  square root is taken only if it is exact, any other function makes it give way to
 * the *symbolic* evaluator, the same source run on sympy numbers (for
   irrational configurations such as 30 degrees); only this fallback calls
   sympy's simplification, entry by entry.
@@ -30,6 +31,7 @@ import math
 from fractions import Fraction
 
 import sympy
+from flint import fmpq
 
 from symclosure.exact.sign import tidy
 from symclosure.errors import FloatInputError, InputError
@@ -52,16 +54,17 @@ _FUNCTIONS = {
 }
 
 
-def _rational_sqrt(x: Fraction) -> Fraction:
+def _rational_sqrt(x: fmpq) -> fmpq:
     if x < 0:
         raise _Irrational
-    n, d = math.isqrt(x.numerator), math.isqrt(x.denominator)
-    if n * n == x.numerator and d * d == x.denominator:
-        return Fraction(n, d)
+    p, q = int(x.p), int(x.q)
+    n, d = math.isqrt(p), math.isqrt(q)
+    if n * n == p and d * d == q:
+        return fmpq(n, d)
     raise _Irrational
 
 
-def _rational_pow(b: Fraction, p: int, q: int) -> Fraction:
+def _rational_pow(b: fmpq, p: int, q: int) -> fmpq:
     if q == 1:
         return b**p
     if q == 2:
@@ -73,7 +76,12 @@ def _no_function(name, *args):
     raise _Irrational
 
 
-_RATIONAL_NS = {"_Q": Fraction, "_pow": _rational_pow, "_fn": _no_function, "_pi": lambda: _raise()}
+_RATIONAL_NS = {"_Q": fmpq, "_pow": _rational_pow, "_fn": _no_function, "_pi": lambda: _raise()}
+
+
+def _as_fraction(v) -> Fraction:
+    """An entry of the rational evaluator (an fmpq, reduced) as a Fraction."""
+    return Fraction(int(v.p), int(v.q)) if isinstance(v, fmpq) else Fraction(v)
 
 
 def _raise():
@@ -128,6 +136,11 @@ def _fraction(v) -> Fraction:
     if not v.is_Rational:
         raise _Irrational
     return Fraction(int(v.p), int(v.q))
+
+
+def _fmpq(v) -> fmpq:
+    f = _fraction(v)
+    return fmpq(f.numerator, f.denominator)
 
 
 def _value_text(v) -> str:
@@ -236,17 +249,17 @@ class CompiledMatrix:
                 raise InputError(f"configuration: no value for {a}")
             v = values[a]
             if isinstance(v, Angle):  # rational cos and sin straight from t = tan(x/2)
-                t = Fraction(int(v.tan_half.p), int(v.tan_half.q))
+                t = fmpq(int(v.tan_half.p), int(v.tan_half.q))
                 d = 1 + t * t
                 out += [(1 - t * t) / d, 2 * t / d]
             elif hasattr(v, "cs"):  # a solved angle (symclosure.model.loops.SolvedAngle)
-                out += [_fraction(v.cs[0]), _fraction(v.cs[1])]
+                out += [_fmpq(v.cs[0]), _fmpq(v.cs[1])]
             else:
-                out += [_fraction(sympy.cos(v)), _fraction(sympy.sin(v))]
+                out += [_fmpq(sympy.cos(v)), _fmpq(sympy.sin(v))]
         for x in self.others:
             if x not in values:
                 raise InputError(f"configuration: no value for {x}")
-            out.append(_fraction(values[x]))
+            out.append(_fmpq(values[x]))
         return out
 
     def _entry_name(self, k: int) -> str:
@@ -294,6 +307,11 @@ class CompiledMatrix:
         ``values`` maps every symbol to an exact value (an :class:`Angle` or an
         expression for the angles).
         """
+        q = self._rational_rows(values)
+        return None if q is None else tuple(tuple(_as_fraction(v) for v in row) for row in q)
+
+    def _rational_rows(self, values):
+        """The rational evaluator's rows (fmpq), or None if irrational; a singular configuration raises."""
         try:
             return self._rational(*self._arguments(values, rational=True))
         except _Irrational:
@@ -303,9 +321,9 @@ class CompiledMatrix:
 
     def exact(self, values) -> sympy.Matrix:
         """The matrix as a sympy Matrix of exact numbers (rational or not)."""
-        q = self.rational(values)
+        q = self._rational_rows(values)
         if q is not None:
-            return sympy.Matrix([[sympy.Rational(x.numerator, x.denominator) for x in row] for row in q])
+            return sympy.Matrix([[sympy.Rational(int(x.p), int(x.q)) for x in row] for row in q])
         try:
             out = self._symbolic(*self._arguments(values, rational=False))
         except ZeroDivisionError:

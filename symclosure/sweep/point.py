@@ -131,7 +131,17 @@ def _setup(spec: SweepSpec, i: int, report: dict) -> tuple:
     report["at"] = dict(sorted(assignments.items()))
     gm = model.matrix
     conf = model.configuration_with(assignments)
-    return model, assignments, gm, gm.at(conf)
+    # Rational M as rows of Fractions (certify reads them without a sympy round trip); else the exact sympy
+    # Matrix. rational_at has checked the loops and the contacts, which do not depend on M being rational.
+    M = gm.rational_at(conf)
+    return model, assignments, gm, (M if M is not None else gm.evaluator.exact(gm.values(conf)))
+
+
+def _texts(M) -> list[list[str]]:
+    """M's entries as the report writes them (a Fraction and the equal sympy Rational print alike)."""
+    from symclosure.core.certificate import format_number
+
+    return [[format_number(x) for x in row] for row in (M.tolist() if hasattr(M, "tolist") else M)]
 
 
 def point_matrix(spec: SweepSpec, i: int) -> list[list[str]]:
@@ -139,10 +149,8 @@ def point_matrix(spec: SweepSpec, i: int) -> list[list[str]]:
 
     What a resumed sweep compares a report's embedded M with (:func:`symclosure.sweep.store.check_row`).
     """
-    from symclosure.core.certificate import format_number
-
     _, _, _, M = _setup(spec, i, {"model": {}})
-    return [[format_number(x) for x in row] for row in M.tolist()]
+    return _texts(M)
 
 
 def evaluate_point(spec: SweepSpec, i: int) -> tuple[dict, dict]:
@@ -199,10 +207,9 @@ def _decide(spec: SweepSpec, model, M, gm, assignments) -> dict:
         if isinstance(exc, AssertionError):  # a certificate that fails its own check: a bug, never a verdict
             raise
         return {"status": "undecided", "reason": f"{type(exc).__name__}: {exc}"}
-    from symclosure.core.certificate import format_number
-
     # M embedded (as ``certify --json`` does): the evidence a resumed sweep re-checks with symclosure.verify
-    out["first_order"] = {**result.to_json(), "M": [[format_number(x) for x in row] for row in M.tolist()]}
+    first = result.to_json()
+    out["first_order"] = {**first, "M": first.get("M") or _texts(M)}  # to_json embeds M itself: no second pass
     out["path"] = getattr(result, "path", None)
     if not result.decided:
         return {**out, "status": "undecided", "reason": result.reason}
