@@ -364,3 +364,120 @@ def test_assignment_refusals(items, message):
 def test_assignment_refusals_name_the_place():
     _refused(parse_assignments, ["q=1"], ["x"], "f.toml: --at", match="f.toml: --at: unknown variable 'q'")
     _refused(parse_assignments, ["x=" + "1" * 200_000], ["x"], match="--at x: an entry of 200,000 characters")
+
+
+# -- survivors of the first mutmut run (docs/mutation.rst) ------------------------------------------------
+def test_echo_prints_an_integer_of_exactly_four_times_the_limit_in_bits():
+    # x_echo__mutmut_4 (>= 4 * limit): 2**239 has 240 bits, so it is printed (cut), not summarised
+    assert echo(2**239) == repr(2**239)[:60] + "... (72 characters)"
+    assert echo(2**240) == "an integer of about 72 digits"
+
+
+def test_the_default_descriptions_name_what_was_expected(tmp_path):
+    # x_read_json__mutmut_1..6, 14; x_read_matrix__mutmut_18, 21, 22; x_read_system__mutmut_5, 8..10
+    missing = tmp_path / "r.json"
+    _refused(read_json, missing, match=f"{missing}: no such file; expected a JSON report")
+    bad = _file(tmp_path, "b.json", "[1,")
+    _refused(read_json, bad, match=f"{bad}: not valid JSON (line 1, column 4: Expecting value); expected a JSON report")
+    _refused(read_json, bad, "a thing", match=f"{bad}: not valid JSON (line 1, column 4: Expecting value); expected a thing")
+    m = _file(tmp_path, "m.json", b'{"M": [["\xff"]]}')
+    _refused(read_matrix, m, match=f"{m}: not a UTF-8 text file (byte 9); expected a matrix file")
+    s = _file(tmp_path, "s.toml", b"a = '\xff'")
+    _refused(read_system, s, match=f"{s}: not a UTF-8 text file (byte 5); expected a TOML constraint-system file")
+
+
+def test_invalid_json_in_a_matrix_file_names_the_file_and_a_matrix_file(tmp_path):
+    # x__matrix_json__mutmut_3, 4, 8, 9
+    f = _file(tmp_path, "m.json", '{"M": [[1]]')
+    _refused(read_matrix, f, match=f"{f}: not valid JSON (line 1, column 12: Expecting ',' delimiter); "
+                                   "expected a matrix file")
+
+
+def test_the_file_is_opened_without_blocking_and_closed_on_exec(tmp_path, monkeypatch):
+    # x__read_bytes__mutmut_10, 16, 17 (no O_CLOEXEC: the descriptor would leak into a subprocess)
+    seen = []
+    real = os.open
+
+    def spy(path, flags, *args):
+        seen.append(flags)
+        return real(path, flags, *args)
+
+    monkeypatch.setattr(os, "open", spy)
+    assert read_json(_file(tmp_path, "r.json", "[1]")) == [1]
+    assert seen and seen[0] & os.O_NONBLOCK and seen[0] & os.O_CLOEXEC and not seen[0] & (os.O_WRONLY | os.O_RDWR)
+
+
+@pytest.mark.parametrize("error, message", [
+    (IsADirectoryError(21, "Is a directory"), "r.json: is a directory; expected a report"),
+    (PermissionError(13, "Permission denied"), "r.json: cannot read (Permission denied); expected a report"),
+    (OSError("no errno"), "r.json: cannot read (no errno); expected a report"),
+])
+def test_errors_opening_a_file_are_one_line(tmp_path, monkeypatch, error, message):
+    # x__read_bytes__mutmut_20, 21, 22 (root, running the tests, may open any file: the error is simulated)
+    def refuse(*args):
+        raise error
+
+    monkeypatch.setattr(os, "open", refuse)
+    _refused(read_json, tmp_path / "r.json", "a report", match=message)
+
+
+def test_an_error_while_reading_is_one_line_and_the_file_is_closed(tmp_path, monkeypatch):
+    closed = []
+    real_close = os.close
+
+    def fail(fd, n):
+        raise OSError(5, "Input/output error")
+
+    monkeypatch.setattr(os, "read", fail)
+    monkeypatch.setattr(os, "close", lambda fd: closed.append(fd) or real_close(fd))
+    _refused(read_json, _file(tmp_path, "r.json", "[1]"), "a report",
+             match="r.json: cannot read (Input/output error); expected a report")
+    assert len(closed) == 1
+
+
+def test_a_file_of_an_unlisted_kind_is_named_as_not_regular(tmp_path, monkeypatch):
+    # x__read_bytes__mutmut_31, 33, 35, 36: a kind outside _KINDS (a symbolic link cannot reach fstat; simulated)
+    import stat
+
+    real = os.fstat
+    monkeypatch.setattr(os, "fstat", lambda fd: os.stat_result((stat.S_IFLNK | 0o644,) + tuple(real(fd))[1:]))
+    _refused(read_json, _file(tmp_path, "r.json", "[1]"), "a report",
+             match="r.json: not a regular file (not a regular file); expected a report")
+
+
+def test_a_file_one_byte_over_the_limit_is_refused_when_the_limit_is_a_whole_chunk(tmp_path, monkeypatch):
+    # x__read_bytes__mutmut_39 (while size < MAX_FILE_BYTES): with the limit at one 1 MiB chunk, a file of
+    # one byte more would be read as its first MiB only and accepted, truncated
+    monkeypatch.setattr(inputs, "MAX_FILE_BYTES", 1 << 20)
+    body = "[" + " " * ((1 << 20) - 2) + "]"
+    assert read_json(_file(tmp_path, "a.json", body), "a report") == []  # exactly the limit
+    _refused(read_json, _file(tmp_path, "b.json", body + " "), "a report",
+             match="b.json: larger than the verifier's limit MAX_FILE_BYTES = 1,048,576 bytes")
+
+
+def test_json_nested_beyond_the_parser_is_refused_in_one_line(monkeypatch):
+    # x_loads_json__mutmut_17: with MAX_JSON_DEPTH lifted, the parser's own recursion limit is the last guard
+    monkeypatch.setattr(inputs, "MAX_JSON_DEPTH", 10**7)
+    _refused(loads_json, "[" * 200_000 + "]" * 200_000, "r.json", "a report",
+             match="r.json: JSON nested too deeply; expected a report")
+
+
+def test_the_csv_field_limit_leaves_room_for_one_space_each_side(tmp_path, monkeypatch):
+    # x__matrix_csv__mutmut_8 (MAX_ENTRY_CHARS + 3)
+    monkeypatch.setattr(inputs, "MAX_ENTRY_CHARS", 5)
+    assert read_matrix(_file(tmp_path, "a.csv", "1, 12345 \n")).rows == (("1", "12345"),)
+    _refused(read_matrix, _file(tmp_path, "b.csv", "1,1234567\n"), match="column 1: an entry of 7 characters")
+    _refused(read_matrix, _file(tmp_path, "c.csv", "1,12345678\n"),
+             match="line 1: not valid CSV (field larger than field limit (7); the verifier's limit MAX_ENTRY_CHARS = 5)")
+
+
+def test_a_system_file_without_at_names_the_first_missing_value(tmp_path):
+    # x_read_system__mutmut_178, 180 (no [at] table read as None: 'expected a table')
+    f = _file(tmp_path, "s.toml", SYSTEM.split("[at]")[0])
+    _refused(read_system, f, match=f"{f}: at: missing value for x")
+
+
+def test_an_empty_assignment_between_two_is_skipped_not_the_end():
+    # x_parse_assignments__mutmut_10 (break)
+    assert parse_assignments(["x=1, ,y=2", "z=3"], ["x", "y", "z"]) == {"x": "1", "y": "2", "z": "3"}
+    assert parse_assignments(["x=1,", "y=2"], ["x", "y"]) == {"x": "1", "y": "2"}
