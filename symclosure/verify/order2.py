@@ -27,6 +27,9 @@ mpmath interval arithmetic at increasing precision. Claims:
   already decides, and no other verdict is accepted). An order-2 report with
   ``first_order`` null is judged on its order-2 evidence alone: the verdict
   must be the one that evidence proves, whatever first order would say;
+* ``undetermined``: the reduced form is not negative definite, no escape, and
+  :math:`C \\ne \\{0\\}` by the verified first-order certificate (its nonzero
+  motion, eq. 38): with ``first_order`` null it is refused;
 * ``not-form-closed``: along the escape path
   :math:`w_0 + t v + \\tfrac{t^2}{2} a` (v nonzero), every constraint's Taylor
   coefficients below the reported order vanish and the reported one is
@@ -942,8 +945,13 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
         return
     if escape is not None:
         raise _Fail("an undetermined report carries no escape path (an escape would prove not-form-closed)")
-    else:
-        checked.append("undetermined at order 2: the reduced form is not negative definite (a claim of no proof)")
+    if fo is None:  # ker M_S != {0} does not prove C != {0}: rows outside S can still cut C to {0} (eq. 37)
+        raise _Fail("an undetermined report needs its first-order certificate (first_order is null): only a "
+                    "verified nonzero motion v with M v >= 0 proves C != {0} (eq. 38)")
+    if not first_order:
+        _first(M, fo, checked)
+    checked.append("undetermined at order 2: C != {0} by the first-order motion (eq. 38), and the reduced form is "
+                   "not negative definite (a claim of no proof)")
 
 
 def _unique(claim, fo, M, n, S, checked):
