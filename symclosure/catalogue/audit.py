@@ -15,7 +15,21 @@ from symclosure.catalogue.rule import MEETS, UNDECIDED, RuleCheck, rule_assumed,
 from symclosure.catalogue.schema import Catalogue, Hand
 from symclosure.errors import InputError
 
-__all__ = ["CatalogueAudit", "HandAudit", "audit_catalogue"]
+__all__ = ["MAX_OBJECT_DIMENSION", "CatalogueAudit", "HandAudit", "audit_catalogue", "expected_dimension"]
+
+#: Largest object dimension d of eq. 54: the six motions of a rigid body (6 spatial, 3 planar, fewer when
+#: only some object motions are studied: Fig. 3 has d = 1). The command line's ``--d`` has the same bound.
+MAX_OBJECT_DIMENSION = 6
+
+
+def expected_dimension(shown: str) -> str:
+    """The one message for a d outside 1 to MAX_OBJECT_DIMENSION, after ``shown`` (the value as given).
+
+    >>> expected_dimension("d = 7")
+    'd = 7: expected an object dimension 1 to 6 (d of eq. 54: 6 spatial, 3 planar, fewer when only some object motions are studied)'
+    """
+    return (f"{shown}: expected an object dimension 1 to {MAX_OBJECT_DIMENSION} (d of eq. 54: 6 spatial, 3 planar, "
+            "fewer when only some object motions are studied)")
 
 @dataclass(frozen=True)
 class HandAudit:
@@ -130,10 +144,16 @@ def audit_catalogue(catalogue: Catalogue, ds: tuple[int, ...] = (6, 3)) -> Catal
     >>> audit = audit_catalogue(load_catalogue(CATALOGUE_DIR / "krut2010_table1.toml"))
     >>> audit.names_with(6, "meets")
     ('Barrett Hand', 'Southampton Hand Prosthesis', 'Lopez Hand')
+
+    Every d must be an integer from 1 to MAX_OBJECT_DIMENSION = 6, as on the command line (``--d``).
     """
     ds = tuple(ds)
-    if not ds or any(isinstance(d, bool) or not isinstance(d, int) or d < 1 for d in ds):
-        raise InputError(f"object dimensions d must be integers >= 1, got {ds!r}")
+    if not ds:
+        raise InputError(expected_dimension("ds = ()") + "; give at least one")
+    for d in ds:
+        if isinstance(d, bool) or not isinstance(d, int) or not 1 <= d <= MAX_OBJECT_DIMENSION:
+            shown = repr(d) if len(repr(d)) <= 20 else f"{repr(d)[:17]}... ({len(repr(d)):,} characters)"
+            raise InputError(expected_dimension(f"d = {shown}"))
     hands = tuple(
         HandAudit(
             hand=h,

@@ -212,10 +212,12 @@ def audit_command(args) -> int:
 
     Bad input raises :class:`~symclosure.errors.InputError`.
     """
+    from symclosure.catalogue.audit import MAX_OBJECT_DIMENSION, audit_catalogue, expected_dimension
+
     ds = tuple(args.d) if args.d else (6, 3)
-    if any(d < 1 for d in ds):
-        raise InputError(f"--d: expected an object dimension >= 1 (6 spatial, 3 planar), got {min(ds)}")
-    from symclosure.catalogue.audit import audit_catalogue
+    bad = [d for d in ds if isinstance(d, bool) or not isinstance(d, int) or not 1 <= d <= MAX_OBJECT_DIMENSION]
+    if bad:
+        raise InputError(f"--d {expected_dimension(str(bad[0]) if isinstance(bad[0], int) else repr(bad[0])[:20])}")
     from symclosure.catalogue.schema import load_catalogue
 
     audit = audit_catalogue(load_catalogue(args.catalogue), ds=tuple(dict.fromkeys(ds)))
