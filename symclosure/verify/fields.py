@@ -3,8 +3,14 @@
 :func:`check_fields` refuses unknown keys, a ``g`` or ``constraints`` that is
 not an int equal to M's shape (``true`` is not 1), an ``order`` other than 1,
 names of the wrong length or type, free text that is not text, a
-``free_cone`` on a form-closed or not-form-closed report, and certificate
-entries that the verdict does not use. The evidence itself (motion, weights,
+``free_cone`` on a form-closed or not-form-closed report, certificate
+entries that the verdict does not use (``basis_rows`` of an undetermined
+rational certificate among them), and a ``scaling`` off the
+scaled-to-rational path or missing on it (its claim, diag(rows) M diag(columns)
+rational with factors > 0, is proved by :mod:`symclosure.verify.irrational`).
+``precision`` (an int up to MAX_PRECISION_BITS, or null) is the solver's record
+of its ball precision: no checker uses it, and no value of it can change a
+verdict, since every claim is proved at the checker's own precision. The evidence itself (motion, weights,
 basis rows, free cone) is checked by :mod:`symclosure.verify.rational` and :mod:`symclosure.verify.irrational`.
 
 A report of ``certify MODEL --json`` also embeds ``M`` (exact strings, as the
@@ -214,6 +220,9 @@ def check_fields(report: dict, n: int, g: int, matrix=None) -> str | None:
                 return f"a {verdict} certificate has no {key}"
         if report.get("path", "rational") == "rational" and cert.get("pivot_columns") is not None:
             return "pivot_columns belong to the algebraic path only"
+        if report.get("path", "rational") == "rational" and verdict == "undetermined" and \
+                cert.get("basis_rows") is not None:  # the rational checker proves rank M from the free cone
+            return "an undetermined certificate on the rational path has no basis_rows (it must be null)"
     if "M" in report:
         problem = _matrix_shape(report["M"], n, g)
         if problem:
@@ -235,6 +244,8 @@ def check_fields(report: dict, n: int, g: int, matrix=None) -> str | None:
         if not isinstance(cone, dict) or set(cone) - _CONE_KEYS:
             return "free_cone must be an object with only 'lineality' and 'rays'"
     scaling = report.get("scaling")
+    if scaling is None and report.get("path") == "scaled-to-rational":
+        return "a scaled-to-rational report needs its scaling (the row and column factors it claims)"
     if scaling is not None:
         if report.get("path") != "scaled-to-rational":
             return "scaling belongs to the scaled-to-rational path only"

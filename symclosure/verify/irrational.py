@@ -30,6 +30,7 @@ True
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import flint
 import sympy
@@ -622,6 +623,52 @@ def _check(M, report):
     return checked
 
 
+def _rational_value(e):
+    """e (a real number) proved equal to a rational q, or None: q is read off an Arb ball of e (continued
+    fractions, at precisions doubling to 1024 bits: it only proposes), and e - q = 0 is proved by the
+    separation bound (:meth:`_Oracle.sign`)."""
+    if isinstance(e, sympy.Rational):
+        return Fraction(int(e.p), int(e.q))
+    prec = 64
+    while prec <= 1024:
+        try:
+            x = _at(prec, lambda: _ball(e))
+        except _Fail:
+            return None
+        if x.is_finite():
+            man, exp = x.mid().man_exp()
+            mid = Fraction(int(man)) * (Fraction(2) ** int(exp))
+            q = mid.limit_denominator(1 << (prec // 2 - 8))
+            if _at(prec, lambda q=q: x.contains(fmpq(q.numerator, q.denominator))) and \
+                    _Oracle([]).sign(e - sympy.Rational(q.numerator, q.denominator)) == 0:
+                return q
+        prec *= 2
+    return None
+
+
+def _scaling(M, scaling) -> list[str]:
+    """The scaled-to-rational path's claim (the solver's ``scale_to_rational``): every row factor r_i and
+    column factor c_j is > 0, and diag(r) M diag(c) is a rational matrix, on which the solver decided and
+    whose certificate it mapped back (w = c w', lambda = r lambda'). Each r_i M_ij c_j is proved equal to a
+    rational (:func:`_rational_value`), else the field is refused. (The certificate itself is checked on M.)
+    """
+    factors = {}
+    for key in ("rows", "columns"):
+        factors[key] = []
+        for k, x in enumerate(scaling[key]):
+            e = _parse(x, f"scaling.{key}[{k}]")
+            if _Oracle([]).sign(e) != 1:
+                raise _Fail(f"scaling.{key}[{k}] is not proved > 0")
+            factors[key].append(e)
+    r, c = factors["rows"], factors["columns"]
+    for i, row in enumerate(M):
+        for j, x in enumerate(row):
+            if _rational_value(r[i] * x * c[j]) is None:
+                raise _Fail(f"scaling: (diag(rows) M diag(columns))[{i}][{j}] = {echo(str(r[i] * x * c[j]), 60)} is "
+                            "not proved rational (the scaled-to-rational path's claim)")
+    return ["scaling: every factor > 0 and diag(rows) M diag(columns) rational, entry by entry (exact zero tests)"]
+
+
 def check_irrational_report(matrix, report: dict) -> CheckResult:
     """Check a report of the scaled-to-rational, algebraic or interval path against M.
 
@@ -646,12 +693,11 @@ def check_irrational_report(matrix, report: dict) -> CheckResult:
         if problem:
             raise _Fail(problem)
         scaling = report.get("scaling")
-        if scaling is not None:  # the solver's route to a rational matrix: each factor must be > 0
-            for key in ("rows", "columns"):
-                for k, x in enumerate(scaling[key]):
-                    if _Oracle([]).sign(_parse(x, f"scaling.{key}[{k}]")) != 1:
-                        raise _Fail(f"scaling.{key}[{k}] is not proved > 0")
-        checked = _check(M, report)
+        said = _scaling(M, scaling) if scaling is not None else []
+        checked = _check(M, report) + said
+        if report.get("precision") is not None:
+            checked.append(f"precision = {report['precision']} bits: the solver's record of its balls, not evidence "
+                           "(every claim above is proved at the checker's own precision)")
     except _Fail as exc:
         return CheckResult(False, (str(exc),), ())
     except (TypeError, AttributeError, KeyError, IndexError, ValueError, ZeroDivisionError) as exc:
