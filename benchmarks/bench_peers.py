@@ -11,9 +11,11 @@ PPL's MIP solver (pplpy, when installed: ``pip install pplpy``), are given
 included in the time; in-process below) and counted as "timeout" beyond. "how" says what decided for symclosure: the
 plain float proposal, the reduced basis, the exact simplex, or cdd.gmp's LP.
 
-Run:  .venv/bin/python benchmarks/bench_peers.py [--big] [--seed 1] [--cdd-limit 20]
+Run:  .venv/bin/python benchmarks/bench_peers.py [--big] [--seed 1] [--cdd-limit 20] [--only 200x300]
 
 Timings are from one run on a shared machine: compare ratios, not absolute figures.
+"cpu s" is symclosure's CPU time (its process, every thread), which a loaded machine
+inflates less than the wall time.
 """
 
 from __future__ import annotations
@@ -124,14 +126,16 @@ def cases(sizes, rng):
         yield f"{g}x{n} near-deg NFC 1e-15", near_degenerate(g, n, F(1, 10**15), rng, True), Verdict.NOT_FORM_CLOSED
 
 
-def run(sizes, seed: int, limit: float) -> None:
+def run(sizes, seed: int, limit: float, only=None) -> None:
     rng = random.Random(seed)
     wrong = {"symclosure": 0, "cdd.gmp": 0, "ppl": 0, "float": 0}
     timeouts = {"cdd.gmp": 0, "ppl": 0}
     fallbacks = 0
-    print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'how':>8s} {'cdd.gmp s':>10s} {'ppl s':>8s}"
+    print(f"{'system':34s} {'verdict':16s} {'symclosure s':>12s} {'cpu s':>7s} {'how':>8s} {'cdd.gmp s':>10s} {'ppl s':>8s}"
           f" {'float s':>8s} {'cdd/sym':>8s} {'ppl/sym':>8s} {'sym/float':>9s}")
     for name, M, kind in cases(sizes, rng):
+        if only and name.split()[0] not in only:  # built all the same: the random draws stay those of a full run
+            continue
 
         def peer(tool, solver):
             """An exact peer's time as text and seconds; its wrong verdicts and timeouts counted."""
@@ -142,9 +146,9 @@ def run(sizes, seed: int, limit: float) -> None:
             wrong[tool] += verdict != kind.value
             return f"{seconds:.3f}", seconds
 
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         r = certify(M)
-        ts = time.perf_counter() - t
+        ts, cs = time.perf_counter() - t, time.process_time() - c
         if not check_report(r.matrix, r.to_json()).ok:  # certify checked it already; again, independently
             raise SystemExit(f"{name}: certificate fails the verifier")
         wrong["symclosure"] += r.verdict is not kind
@@ -157,7 +161,7 @@ def run(sizes, seed: int, limit: float) -> None:
         how = HOW.get(r.method, r.method)
         fallbacks += how == "exactLP"
         ppl_ratio = f"{tp / ts:8.1f}" if tp is not None else f"{'-':>8s}"
-        print(f"{name:34s} {r.verdict.value:16s} {ts:12.3f} {how:>8s} {cdd_s:>10s} {ppl_s:>8s} {tf:8.3f}"
+        print(f"{name:34s} {r.verdict.value:16s} {ts:12.3f} {cs:7.3f} {how:>8s} {cdd_s:>10s} {ppl_s:>8s} {tf:8.3f}"
               f" {tc / ts:8.1f} {ppl_ratio} {ts / tf:9.1f}", flush=True)
     print(f"wrong verdicts: {wrong}; timeouts (> {limit:.0f} s): {timeouts}; "
           f"symclosure needed cdd.gmp's exact LP (how = exactLP) {fallbacks} times")
@@ -168,5 +172,7 @@ if __name__ == "__main__":
     ap.add_argument("--big", action="store_true", help="also 60x100 and 200x300 (minutes)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--cdd-limit", type=float, default=20.0)
+    ap.add_argument("--only", nargs="+", metavar="GxN", help="run only these sizes (of the ones above), e.g. 200x300;"
+                    " the systems are those of the full run with the same seed")
     a = ap.parse_args()
-    run(SMALL + (BIG if a.big else []), a.seed, a.cdd_limit)
+    run(SMALL + (BIG if a.big else []), a.seed, a.cdd_limit, a.only)

@@ -30,6 +30,7 @@ __all__ = [
     "Undecided",
     "Verdict",
     "format_number",
+    "format_numbers",
     "read_report",
 ]
 
@@ -94,9 +95,31 @@ def format_number(x) -> str:
         return str(x)
 
 
+def format_numbers(values) -> list[str | None]:
+    """:func:`format_number` of each entry (None stays None), under one lift of the digit limit.
+
+    Rationals take a fast path: a 300 x 200 matrix of 12-digit entries is written
+    in 0.08 s CPU, where one :func:`format_number` call per entry takes 0.22 s.
+
+    >>> format_numbers([Fraction(-7, 2), 3, None, Fraction(10**5000)])[:3]
+    ['-7/2', '3', None]
+    """
+    out = []
+    with unlimited_digits():
+        for x in values:
+            t = type(x)
+            if t is Fraction:
+                out.append(str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}")
+            elif t is int:
+                out.append(str(x))
+            else:
+                out.append(None if x is None else format_number(x))
+    return out
+
+
 def _vector_to_json(v: Vector | None) -> list[str] | None:
     # On the algebraic and interval paths an entry may be None: "solved" (see Certificate).
-    return None if v is None else [None if x is None else format_number(x) for x in v]
+    return None if v is None else format_numbers(v)
 
 
 def _vector_from_json(obj, what: str) -> Vector | None:
@@ -296,7 +319,7 @@ class Certification:
             "free_cone": None if self.free_cone is None else self.free_cone.to_json(),
             "path": self.path,
             "method": self.method,
-            "M": [[format_number(x) for x in row] for row in self.matrix],
+            "M": [format_numbers(row) for row in self.matrix],
         }
         if self.path != "rational":
             out["precision"] = self.precision

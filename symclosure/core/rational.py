@@ -24,8 +24,9 @@ it is returned.
 
 from __future__ import annotations
 
+import contextlib
 from fractions import Fraction
-from math import lcm
+from math import gcd, lcm
 
 import flint
 import numpy as np
@@ -101,10 +102,43 @@ def _pivot_block(M, A: np.ndarray, E: list[int], g: int) -> tuple[list[int], lis
     return [E[k] for k in B], J
 
 
+def _common_integers(values: np.ndarray, scale) -> list[Fraction] | None:
+    """Integers ``k_i`` proportional to ``values_i / scale_i`` to within ``2**-60`` of each nonzero one.
+
+    The floats' exact values over integer scales would have the lcm of all the
+    scales as their denominator (about 9,000 bits for 100 rows of 93-bit
+    integers): the exact solve then lifts that many more bits, and the reported
+    weights carry the factor. One power of two as the common scale gives
+    integers of about 60 bits plus the spread of the values instead. A proposal
+    only: it is checked later.
+
+    >>> _common_integers(np.array([1.0, 0.5, 0.0]), [3, 1, 1])
+    [Fraction(6148914691236517205, 1), Fraction(9223372036854775808, 1), Fraction(0, 1)]
+    """
+    if not np.all(np.isfinite(values)):
+        return None
+    exact = [Fraction(float(x)) for x in values]
+    sizes = [int(s).bit_length() - (abs(v.numerator).bit_length() - v.denominator.bit_length())
+             for v, s in zip(exact, scale) if v]
+    if not sizes:
+        return None
+    shift = 62 + max(sizes)  # every nonzero |values_i / scale_i| * 2**shift >= 2**60
+    return [Fraction(round(v * (1 << shift) / int(s))) for v, s in zip(exact, scale)]
+
+
 def _candidates(values: np.ndarray, scale=None, bits_list=_BITS) -> list[list[Fraction]]:
-    """The distinct roundings of ``values`` at each of ``bits_list`` (each divided by ``scale``), short first."""
+    """The distinct roundings of ``values`` at each of ``bits_list`` (each divided by ``scale``), short first.
+
+    ``bits = None`` with integer scales gives :func:`_common_integers`: the same
+    proposal to 60 bits, without the lcm of the scales as a denominator.
+    """
     out = []
     for bits in bits_list:
+        if bits is None and scale is not None:
+            vals = _common_integers(values, scale)
+            if vals is not None and vals not in out:
+                out.append(vals)
+            continue
         vals = _round(values, bits)
         if vals is None:
             continue
@@ -121,14 +155,17 @@ _LARGE = 60  # blocks beyond this size try only the floats' exact values after t
 def _in_two_rounds(complete):
     """Try the shortest rounding alone (most proposals pass it: small systems stay fast), then the rest at once.
 
-    For blocks larger than ``_LARGE`` the second round is the floats' exact
-    values alone: each right-hand side costs a second at 200 x 300, and no one
-    reads a 200-entry certificate for its short rationals.
+    Blocks larger than ``_LARGE`` try the floats' values alone (``bits=None``),
+    in one round: each right-hand side costs a second or two at 200 x 300, the
+    shortest rounding failed there on every system tried, and the floats'
+    values give the smallest certificates at that size (the solved entries are
+    as long as det M_BJ whatever the rest are).
     """
 
     def both(M, B, *args, **kw):
-        rest = _BITS[1:] if len(B) <= _LARGE else _BITS[-1:]
-        return complete(M, B, *args, bits_list=_BITS[:1], **kw) or complete(M, B, *args, bits_list=rest, **kw)
+        if len(B) > _LARGE:
+            return complete(M, B, *args, bits_list=_BITS[-1:], **kw)
+        return complete(M, B, *args, bits_list=_BITS[:1], **kw) or complete(M, B, *args, bits_list=_BITS[1:], **kw)
 
     both.__doc__ = complete.__doc__
     return both
@@ -278,31 +315,89 @@ def exact_split(M, g: int):
     return cone.split(M, g)
 
 
+_BLAS_ONE_THREAD = 2000  # from this many entries of M on, BLAS runs on one thread (threadpoolctl)
+
+
+def _one_blas_thread(entries: int):
+    """A context in which OpenBLAS uses one thread, for M with at least ``_BLAS_ONE_THREAD`` entries.
+
+    The float work here is on matrices of at most a few hundred rows, where BLAS
+    threads gain nothing and, on a loaded 2-core machine, spin: a 300 x 200 SVD
+    took 0.03 s on two threads and 0.008 s on one (best of five), and up to
+    0.9 s once in a loaded run. Small M skips threadpoolctl's import (40 ms);
+    without threadpoolctl installed nothing changes.
+    """
+    if entries < _BLAS_ONE_THREAD:
+        return contextlib.nullcontext()
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:  # pragma: no cover - threadpoolctl is a dependency; without it BLAS keeps its threads
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=1, user_api="blas")
+
+
+def _proposed_split(matrix, g: int):
+    """(split or None, method label): floats propose, exact code checks (the plain proposal, the reduced basis, the exact simplex)."""
+    from symclosure.core.reduced import reduced_split
+
+    split, used = _exact_from_proposal(matrix, g), PROPOSED
+    found: dict = {}
+    if split is None:
+        split, used = reduced_split(matrix, g, found=found), REDUCED
+    if split is None:  # exact simplex pivots from HiGHS's basis
+        from symclosure.core.simplex import simplex_split
+
+        split, used = simplex_split(matrix, g, found.get("J"), found.get("basis")), SIMPLEX
+    return split, (used if split is not None else EXACT_LP)
+
+
+def _size(x: Fraction) -> int:
+    return x.numerator.bit_length() + (x.denominator.bit_length() if x.denominator != 1 else 0)
+
+
+def _short_weights(weights, d) -> Vector:
+    """Weights for M's rows from weights for the integer rows ``d_i M_i``: the shorter of two positive multiples.
+
+    Any positive multiple of the weights is a certificate as good (DESIGN.md: ``lambda >= 0``,
+    ``lambda^T M = 0`` and the support E are invariant under positive scaling, and the verifier
+    checks no more). ``lambda_i = d_i lambda'_i`` (lambda' primitive integers) is written with
+    fractions; the primitive integer multiple of it carries the lcm of the denominators of the
+    d_i, the contents of M's rows: about 6,000 bits on every weight for 300 rows scaled by
+    6-digit rationals. The integers are kept when they are no longer (small and integer M).
+
+    >>> _short_weights((Fraction(1), Fraction(1)), (Fraction(1, 3), Fraction(1, 5)))
+    (Fraction(5, 1), Fraction(3, 1))
+    >>> _short_weights((Fraction(2), Fraction(3), Fraction(5)), (Fraction(1, 2**40), Fraction(1, 3**30), Fraction(1, 5**20)))
+    (Fraction(1, 549755813888), Fraction(1, 68630377364883), Fraction(1, 19073486328125))
+    """
+    lam = [w * di for w, di in zip(linalg.primitive(weights), d)]
+    ints = linalg.primitive(lam)
+    return ints if sum(map(_size, ints)) <= sum(map(_size, lam)) else tuple(lam)
+
+
 def rational_pieces(matrix, g: int, method: str = "auto"):
     """The rational path: (verdict, E, weights, motion, basis_rows, free_cone, method used)."""
-    # Work on integer rows M'_i = d_i M_i (d_i > 0 the lcm of row i's denominators):
-    # the same cone, the same equalities; weights convert back as lambda_i = d_i lambda'_i.
-    d = [lcm(*(x.denominator for x in row)) for row in matrix]
-    matrix = [[x.numerator * (di // x.denominator) for x in row] for row, di in zip(matrix, d)]
+    # Work on primitive integer rows M'_i = d_i M_i (d_i > 0: the lcm of row i's denominators over the
+    # gcd of the numerators it gives): the same cone, the same equalities; weights convert back as
+    # lambda_i = d_i lambda'_i. The gcds shrink every exact solve: a row scaled by p/q keeps p in
+    # each entry otherwise (20 bits of 93 per entry at 12 digits, so det M_BJ and the weights lose a fifth).
+    d, rows = [], []
+    for row in matrix:
+        den = lcm(*(x.denominator for x in row))
+        ints = [x.numerator * (den // x.denominator) for x in row]
+        c = gcd(*ints) or 1
+        rows.append([x // c for x in ints] if c != 1 else ints)
+        d.append(Fraction(den, c))
+    matrix = rows
     split, used = None, EXACT_LP
-    if method == "auto":  # floats propose, exact code checks: the plain proposal, then one on a reduced basis
-        from symclosure.core.reduced import reduced_split
-
-        split, used = _exact_from_proposal(matrix, g), PROPOSED
-        found: dict = {}
-        if split is None:
-            split, used = reduced_split(matrix, g, found=found), REDUCED
-        if split is None:  # exact simplex pivots from HiGHS's basis
-            from symclosure.core.simplex import simplex_split
-
-            split, used = simplex_split(matrix, g, found.get("J"), found.get("basis")), SIMPLEX
-        if split is None:
-            used = EXACT_LP
+    if method == "auto":
+        with _one_blas_thread(len(matrix) * g):
+            split, used = _proposed_split(matrix, g)
     if split is None:  # the last resort: cdd.gmp's exact LP (its answer checked exactly too)
         split = exact_split(matrix, g)
     E, weights, motion = split
     if weights is not None:
-        weights = linalg.primitive([w * di for w, di in zip(weights, d)])
+        weights = _short_weights(weights, d)
     n = len(matrix)
     free_cone = None
     basis_rows = None

@@ -93,6 +93,26 @@ def _c_floats(M, R, J, prec: int = 0) -> np.ndarray | None:
     return np.array([float(x) for x in X.entries()]).reshape(r, n).T
 
 
+def _rough_c(M, R, J) -> np.ndarray | None:
+    """Floats of ``C = M_J M_RJ^{-1}`` by one float LU: only to choose the first block swap.
+
+    When ``M_RJ`` is nearly singular (near-degenerate M) these floats keep few
+    digits, but enough to tell C's huge columns and the rows of largest volume
+    in them; the swap is then proved nonsingular exactly and C recomputed
+    accurately (:func:`_c_floats`, a second each at 200 x 300). None if the
+    float LU fails (or an entry exceeds the float range).
+
+    >>> _rough_c([[2, 0], [0, 4], [2, 4]], [0, 1], [0, 1]).tolist()
+    [[1.0, 0.0], [0.0, 1.0], [1.0, 1.0]]
+    """
+    try:
+        B = np.array([[float(row[j]) for j in J] for row in M])
+        C = np.linalg.solve(B[R].T, B.T).T
+    except (OverflowError, np.linalg.LinAlgError):  # entries beyond 1e308, or singular in floats
+        return None
+    return C if np.all(np.isfinite(C)) else None
+
+
 def reduced_basis(M, Mz, g, sweeps=6):
     """Floats of ``C = M_J M_RJ^{-1}``, rows R and columns J (M_RJ nonsingular, proved by FLINT).
 
@@ -113,11 +133,14 @@ def reduced_basis(M, Mz, g, sweeps=6):
         R, J = linalg.pivot_basis(M, g)
     # a block whose floats look singular needed 192 bits on every near-degenerate system tried
     first = 192 if np.linalg.cond(A[R][:, J]) > 1e13 else _PREC
-    C = _c_floats(M, R, J, first)
+    C = _rough_c(M, R, J)
+    rough = C is not None and np.max(np.abs(C)) > _UPDATE  # a block swap ahead: rough floats choose it
+    if not rough:
+        C = _c_floats(M, R, J, first)
     if C is None:  # pragma: no cover - M_RJ is nonsingular (proved above)
         R, J = linalg.pivot_basis(M, g)
         C = _c_floats(M, R, J)
-    R0, C0 = list(R), C
+    R0, C0 = list(R), None  # C0: the accurate C on R0, computed only if a swap is undone
     s = 0
     for s in range(sweeps + 1):
         i, k = np.unravel_index(np.argmax(np.abs(C)), C.shape)
@@ -128,14 +151,20 @@ def reduced_basis(M, Mz, g, sweeps=6):
             # rows I of largest volume in C's bad columns K: det M_RJ grows by |det C_IK|
             I = [int(x) for x in pivot_rows(C[:, K], len(K))]
             keep = {R[j] for j in range(r)} - {R[j] for j in K}
+            before = list(R)
             if keep.isdisjoint(I):
                 for j, x in zip(K, I):
                     R[j] = x
             else:  # pragma: no cover - rows of R outside K are zero in C's columns K
                 R[k] = int(i)
+            if rough and submatrix(M, R, J).rank() != r:  # the rough floats chose badly: start again, accurately
+                R, C, rough = before, _c_floats(M, before, J, first), False
+                continue
+            rough = False
             C = _c_floats(M, R, J)
             if C is None:  # pragma: no cover - the swap multiplied a nonzero det by |C_ik|
-                R, C = R0, C0
+                R = list(R0)
+                C = C0 = _c_floats(M, R, J, first)
                 break
             continue
         R[k] = int(i)  # |det M_RJ| grows by the factor |C_ik|
@@ -145,7 +174,7 @@ def reduced_basis(M, Mz, g, sweeps=6):
         C[i] = 0.0
         C[i, k] = 1.0
     if s and submatrix(M, R, J).rank() != r:  # pragma: no cover - each swap multiplies det by |C_ik| >= 1e3
-        R, C = R0, C0
+        R, C = list(R0), (C0 if C0 is not None else _c_floats(M, R0, J, first))
     order = np.argsort(R)  # C's columns in R order
     return C[:, order], sorted(R), J, r, s
 
