@@ -601,8 +601,9 @@ def _check(M, report):
             A = [[float(_at(64, lambda x=x: _ball(x)).mid()) for x in row] for row in M]
             rk = g - k
             if rk > 0:
-                rows_, cols_ = _pivots(A, rk)
-                if oracle.minor_zero([[M[i][j] for j in cols_] for i in rows_]) is not False:
+                rows_, cols_ = _pivots(A, rk)  # floats only choose the minor; it must be rk x rk
+                if len(rows_) != rk or len(cols_) != rk or \
+                        oracle.minor_zero([[M[i][j] for j in cols_] for i in rows_]) is not False:
                     raise _Fail("rank M = g - (number of lineality vectors) is not proved")
         elif rank_proved != g - k:
             raise _Fail("the lineality vectors are not a basis of ker M")
