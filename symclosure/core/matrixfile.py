@@ -67,9 +67,19 @@ def _names(obj, key: str, count: int, where: str) -> tuple[str, ...] | None:
     return tuple(obj)
 
 
+def _unique_keys(pairs):
+    """A JSON object's pairs as a dict; a key given twice is refused, not silently the last one."""
+    out = {}
+    for k, v in pairs:
+        if k in out:
+            raise InputError(f"the key {_shown(json.dumps(k))} appears twice in one object")
+        out[k] = v
+    return out
+
+
 def _read_json(text: str, where: str) -> MatrixInput:
     try:
-        data = json.loads(text, parse_float=Decimal, parse_constant=_refuse_constant)
+        data = json.loads(text, parse_float=Decimal, parse_constant=_refuse_constant, object_pairs_hook=_unique_keys)
     except InputError as exc:
         raise InputError(f"{where}: {exc}") from None
     except RecursionError:
