@@ -16,8 +16,15 @@
 5. The same Fig. 3d points as a plain Python loop over certify: (a) reloading the model
    at every point, as ``load_grasp_matrix(path, at)`` does; (b) the model derived once.
 
+6. (``--only 6``) Where a point's time goes: CPU milliseconds a point in each phase
+   (M's exact evaluation and its tidying, certify, the margin's solve, the margin's
+   independent check), one process, Fig. 3d and SARAH-like.
+
 Each case runs in a fresh interpreter (so its peak memory is its own); the load
-average is printed with the figures, since the machine may be shared.
+average is printed with the figures, since the machine may be shared. Besides the
+wall time, each sweep prints its CPU time (this process and its pool workers), which
+a loaded machine inflates much less: "CPU ms a point a worker" is the figure to compare
+across runs.
 """
 
 from __future__ import annotations
@@ -58,13 +65,67 @@ def _case(name: str, n: int, workers: int) -> dict:
     spec, m = plan(model, axes, at=at)
     setup = time.perf_counter() - t0
     t1 = time.perf_counter()
+    c1 = _cpu()
     df = run_plan(spec, m, workers=workers)
     run = time.perf_counter() - t1
     assert symclosure  # imported as a user would
     return {"case": name, "points": len(df), "workers": workers, "setup_s": setup, "run_s": run,
+            "cpu_s": _cpu() - c1,
             "statuses": {str(k): int(v) for k, v in df["status"].value_counts().items()},
             "orders": {str(k): int(v) for k, v in df["order"].value_counts(dropna=False).items()},
             "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}
+
+
+def _cpu() -> float:
+    """CPU seconds of this process and of its finished children (the pool's workers)."""
+    own, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def _phases(name: str, n: int) -> dict:
+    """CPU ms a point in each phase of :func:`symclosure.sweep.point.evaluate_point` (one process)."""
+    import collections
+
+    import symclosure.core.dispatch as dispatch
+    import symclosure.core.margin as margin
+    import symclosure.model.evaluate as evaluate
+    import symclosure.sweep.point as point
+    import symclosure.verify.margin as vmargin
+    from symclosure.sweep.driver import plan
+
+    spent = collections.defaultdict(float)
+
+    def timed(mod, attr, label):
+        f = getattr(mod, attr)
+
+        def wrapper(*a, **k):
+            t = time.process_time()
+            try:
+                return f(*a, **k)
+            finally:
+                spent[label] += time.process_time() - t
+        setattr(mod, attr, wrapper)
+
+    labels = ("M (loops, contacts, exact entries)", "of which tidy (radsimp) of irrational entries",
+              "certify (with its independent check)", "margin (with its independent check)",
+              "of which the margin's independent check")
+    timed(point, "_setup", labels[0])
+    timed(evaluate, "_exact_simplify", labels[1])
+    timed(dispatch, "certify", labels[2])
+    timed(point, "_margin", labels[3])
+    timed(vmargin, "check_margin", labels[4])
+    assert margin  # the margin module is loaded by point._margin
+    model, axes, at = {"fig3d": (FIG3D, _fig3d_axes(n), FOLLOW), "sarah": (SARAH, _sarah_axes(n), [])}[name]
+    spec, _ = plan(model, axes, at=at)
+    point.evaluate_point(spec, 0)  # warm: caches, HiGHS
+    spent.clear()
+    t = time.process_time()
+    for i in range(1, len(spec.grid)):
+        point.evaluate_point(spec, i)
+    k = len(spec.grid) - 1
+    total = time.process_time() - t
+    return {"case": f"phases-{name}", "points": k, "ms": {"total": 1000 * total / k,
+            **{key: 1000 * spent[key] / k for key in labels if key in spent}}}
 
 
 def _loop(n: int, reload_every_point: bool) -> dict:
@@ -117,11 +178,15 @@ def main() -> None:
     p.add_argument("--case", help=argparse.SUPPRESS)
     p.add_argument("--points", type=int, help=argparse.SUPPRESS)
     p.add_argument("--workers", type=int, default=2, help=argparse.SUPPRESS)
-    p.add_argument("--only", default="1,2,3,4,5", help="which cases, e.g. 1,4")
+    p.add_argument("--only", default="1,2,3,4,5", help="which cases, e.g. 1,4 (6: the phases of a point)")
     a = p.parse_args()
     if a.case:
-        out = _loop(a.points, a.case == "loop-reload") if a.case.startswith("loop") else \
-            _case(a.case, a.points, a.workers)
+        if a.case.startswith("phases-"):
+            out = _phases(a.case.split("-", 1)[1], a.points)
+        elif a.case.startswith("loop"):
+            out = _loop(a.points, a.case == "loop-reload")
+        else:
+            out = _case(a.case, a.points, a.workers)
         print(json.dumps(out))
         return
     only = {int(x) for x in a.only.split(",")}
@@ -133,6 +198,9 @@ def main() -> None:
         per = r["run_s"] / r["points"]
         text = (f"  {r['points']:,} points, {r.get('workers', 1)} worker(s): {r['run_s']:.1f} s "
                 f"({1000 * per:.0f} ms a point) + setup {r['setup_s']:.1f} s; {r['statuses']}")
+        if "cpu_s" in r:
+            text += (f"\n  CPU {r['cpu_s']:.1f} s: {1000 * r['cpu_s'] / r['points']:.0f} ms a point, "
+                     f"{1000 * r['cpu_s'] / r['points'] / r.get('workers', 1):.0f} ms a point a worker")
         if target_points and target_points != r["points"]:
             text += f"\n  -> {target_points:,} points: about {per * target_points:.0f} s (extrapolated)"
         if goal:
@@ -172,6 +240,13 @@ def main() -> None:
             print(f"  {case}: " + line(r, 10_000).strip())
         if fig3d:
             print(f"  (the sweep above: {1000 * fig3d['run_s'] / fig3d['points']:.0f} ms a point with 2 workers)")
+    if 6 in only:
+        print("6. where a point's CPU time goes (one process)")
+        for name, n in (("fig3d", max(6, scaled(1_000))), ("sarah", 27)):
+            r = _child(["--case", f"phases-{name}", "--points", str(n)])
+            ms = r["ms"]
+            parts = "; ".join(f"{k} {v:.0f} ({100 * v / ms['total']:.0f} %)" for k, v in ms.items() if k != "total")
+            print(f"  {name}, {r['points']} points: {ms['total']:.0f} ms a point: {parts}")
 
 
 if __name__ == "__main__":
