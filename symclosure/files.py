@@ -24,7 +24,7 @@ from pathlib import Path
 from symclosure import limits
 from symclosure.errors import InputError, LimitError
 
-__all__ = ["read_text", "read_toml_tables", "write_outputs"]
+__all__ = ["parse_toml", "read_text", "read_toml_tables", "write_outputs"]
 
 _KINDS = {stat.S_IFIFO: "a FIFO", stat.S_IFCHR: "a character device", stat.S_IFBLK: "a block device",
           stat.S_IFSOCK: "a socket", stat.S_IFDIR: "a directory"}
@@ -61,15 +61,43 @@ def read_text(path, what: str, max_bytes: int | None = None) -> str:
         raise InputError(f"{where}: not a UTF-8 text file (byte {exc.start}); expected {what}") from None
 
 
+def parse_toml(text: str, where, **options) -> dict:
+    """``tomllib.loads(text, **options)``, or one InputError line naming ``where``.
+
+    Refused: text that is not TOML, TOML nested too deeply for Python's parser
+    (a RecursionError), and an integer beyond Python's int/str conversion limit
+    (a ValueError): never a traceback.
+
+    >>> parse_toml("n = " + "9" * 5000, "big.toml")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: big.toml: not readable TOML (an integer of more than 4,300 digits)
+    >>> parse_toml("a = " + "[" * 3000 + "]" * 3000, "deep.toml")
+    Traceback (most recent call last):
+      ...
+    symclosure.errors.InputError: deep.toml: TOML nested too deeply
+    """
+    import sys
+
+    try:
+        return tomllib.loads(text, **options)
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{where}: not valid TOML ({exc})") from None
+    except RecursionError:
+        raise InputError(f"{where}: TOML nested too deeply") from None
+    except ValueError as exc:  # an integer of too many digits (Python's int/str limit); a hook's refusal
+        text = str(exc)
+        if "integer string conversion" in text:
+            text = f"an integer of more than {sys.get_int_max_str_digits():,} digits"
+        raise InputError(f"{where}: not readable TOML ({text[:200]})") from None
+
+
 def read_toml_tables(path, key: str) -> list:
     """The ``[[key]]`` tables of a TOML file that holds nothing else (claims, paper comparisons).
 
     Errors are one line naming the file: unreadable, not TOML, or other content than ``[[key]]`` tables.
     """
-    try:
-        data = tomllib.loads(read_text(path, f"a TOML file of [[{key}]] tables"))
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML: {exc}") from None
+    data = parse_toml(read_text(path, f"a TOML file of [[{key}]] tables"), path)
     tables = data.get(key)
     if not isinstance(tables, list) or set(data) != {key}:
         raise InputError(f"{path}: expected only [[{key}]] tables")

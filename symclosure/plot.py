@@ -44,7 +44,7 @@ import sympy  # noqa: E402
 
 from symclosure import limits  # noqa: E402
 from symclosure.errors import InputError  # noqa: E402
-from symclosure.files import read_text, write_outputs  # noqa: E402
+from symclosure.files import parse_toml, read_text, write_outputs  # noqa: E402
 
 __all__ = ["PLOT_STEP", "grasp_scene", "motion_label", "plot_command", "plot_matrices", "plot_system", "section_basis"]
 
@@ -679,11 +679,9 @@ def _is_system_file(path) -> bool:
     the system loader (naming what is missing), not read as a hand model, as
     ``symclosure.cli.certify.is_constraint_system`` does.
     """
-    import tomllib
-
     try:
-        data = tomllib.loads(read_text(path, "a TOML file"))
-    except (InputError, tomllib.TOMLDecodeError):
+        data = parse_toml(read_text(path, "a TOML file"), path)
+    except InputError:
         return True  # let the system loader report the problem (an InputError naming the file)
     return "system" in data or "planar_body" in data or "constraint" in data
 

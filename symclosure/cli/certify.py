@@ -5,14 +5,13 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-import tomllib
 from decimal import Decimal
 from fractions import Fraction
 
 from symclosure import limits
 from symclosure.cli.options import add_at, add_json, add_param, add_place, parameters
 from symclosure.errors import InputError
-from symclosure.files import read_text
+from symclosure.files import parse_toml, read_text
 
 HELP = ("decide and prove form-closure, exactly: at first order (M w >= 0, eq. 36-38) for a matrix file or a hand "
         "model, going on to order 2 where first order is undetermined and the model gives shapes; at orders 1 and 2 "
@@ -47,8 +46,8 @@ def is_constraint_system(path: str) -> bool:
     if not str(path).lower().endswith(".toml"):
         return False
     try:
-        data = tomllib.loads(read_text(path, "a TOML file"))
-    except (InputError, tomllib.TOMLDecodeError):
+        data = parse_toml(read_text(path, "a TOML file"), path)
+    except InputError:
         return False  # the model loader reports the problem with its place
     return "system" in data or "planar_body" in data or "constraint" in data
 

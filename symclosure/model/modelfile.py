@@ -47,7 +47,6 @@ from __future__ import annotations
 
 import decimal
 import re
-import tomllib
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cached_property
@@ -57,7 +56,7 @@ import sympy
 
 from symclosure.errors import InputError
 from symclosure.exact.parse import clip
-from symclosure.files import read_text
+from symclosure.files import parse_toml, read_text
 from symclosure.model.contacts import Contact
 from symclosure.model.fingers import Finger, Joint, rotation
 from symclosure.model.hand import Grasp, GraspMatrix, Hand, constraint_matrix
@@ -231,10 +230,7 @@ def _parameters(r: "_Reader", data: dict, overrides: dict | None) -> None:
 
 def loads(text: str, path: str = "<string>", parameters: dict | None = None) -> Model:
     """Read a model from TOML text (``path`` names it in error messages; ``parameters`` as in :func:`load`)."""
-    try:
-        data = tomllib.loads(text, parse_float=decimal.Decimal)
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc})") from None
+    data = parse_toml(text, path, parse_float=decimal.Decimal)
     r = _Reader(path)
     r.table(data, "top level", _TOP, {"object", "fingers", "contacts"})
     _parameters(r, data, parameters)

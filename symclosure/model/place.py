@@ -310,18 +310,17 @@ def place_assignments(path: str, at, place_names, parameters: dict | None = None
 
     from symclosure.model.modelfile import load, parse_assignments
 
-    import tomllib
-
-    from symclosure.files import read_text
+    from symclosure.files import parse_toml, read_text
 
     wrong = f"{path}: --place applies to hand models (.toml) with contacts given by geometry"
     if not str(path).lower().endswith(".toml"):
         raise InputError(wrong)
     try:
-        if "system" in tomllib.loads(read_text(path, "a model file")):
-            raise InputError(wrong + ", not to constraint systems")
-    except tomllib.TOMLDecodeError:
-        pass  # the model loader reports the problem with its place
+        system = "system" in parse_toml(read_text(path, "a model file"), path)
+    except InputError:
+        system = False  # the model loader reports the problem with its place
+    if system:
+        raise InputError(wrong + ", not to constraint systems")
     model = load(path, parameters)
     p = place(model, place_names, parse_assignments(at, f"{path}: --at"))
     print(f"{path}: {p.text()}", file=sys.stderr)
