@@ -9,6 +9,10 @@
    configurations (target: < 10 s). The configurations turn each finger
    rigidly in its plane by an angle of rational half-tangent (theta_1 and both
    crank angles together), which keeps every four-bar loop closed and M rational.
+3. The SARAH-like hand with its loops (issue 12, speed: < 1 s per configuration after the
+   first derivation), with its contacts placed by hand (sarah_like.toml: symbolic M, compiled)
+   and given by geometry (benchmarks/models/sarah_geometry.toml: M from the gap functions at
+   each configuration); then order 2 from the geometric models of derivations/ (< 2 s, g <= 15).
 """
 
 from __future__ import annotations
@@ -124,6 +128,21 @@ def geometry() -> None:
     print(f"SARAH-like 3x3 spatial hand with its loops: load + derivation {first:.2f} s; then solve the loops, "
           f"M ({M.rows}x{M.cols}) and certify: {', '.join(f'{x:.3f}' for x in times)} s (target < 1 s) -> "
           f"{result.verdict}")
+    t = time.process_time()
+    model = load(ROOT / "benchmarks" / "models" / "sarah_geometry.toml")
+    gm = model.matrix
+    first = time.process_time() - t
+    times = []
+    for turn in ("1/3", "1/2", "2/3"):  # the sphere turned about its axis: every pad still touches it
+        conf = model.configuration_with({"psi_z": f"tan_half:{turn}"})
+        t = time.process_time()
+        M = gm.at(conf)  # loops solved, contacts proved, M from the gap functions (exact)
+        result = certify(M, columns=list(gm.columns), rows=list(gm.rows))
+        times.append(time.process_time() - t)
+    print(f"the same hand with its contacts from geometry (benchmarks/models/sarah_geometry.toml): load + contact "
+          f"functions {first:.2f} s CPU, no symbolic M (GraspMatrix.direct: {gm.direct}); then solve the loops, "
+          f"prove the contacts, M ({M.rows}x{M.cols}) and certify: {', '.join(f'{x:.3f}' for x in times)} s CPU "
+          f"(target < 1 s) -> {result.verdict}")
     for name in ("fig3d.toml", "fig2b_geometry.toml", "fig2c_geometry.toml", "fig4_disc.toml"):
         model = load(ROOT / "derivations" / name)
         model.matrix  # noqa: B018 - the first derivation, not timed below

@@ -50,6 +50,7 @@ __all__ = [
     "ContactPairing",
     "PalmPad",
     "check_contacts",
+    "configuration_substitution",
     "contact_functions",
     "displacement_symbols",
     "object_placement",
@@ -216,11 +217,13 @@ def _pad_extent(pad, R, o, world_point, label):
     """Inequalities: the contact point lies on the flat pad's segment (phalanx frame)."""
     if not isinstance(pad, S.FlatPad):
         return []
-    local = R.T * (world_point - o)
     a, b = _v(pad.start), _v(pad.end)
     d = b - a
-    return [(f"{label}: the contact point is on pad {pad.name} (not before its start)", (local - a).dot(d)),
-            (f"{label}: the contact point is on pad {pad.name} (not past its end)", (b - local).dot(d))]
+    # local . d with local = R^T (X - o), the point in the phalanx frame, is (X - o) . (R d): a transpose,
+    # the same number, without the 3 x 3 product R^T (X - o) of two symbolic factors
+    s = (world_point - o).dot(R * d)
+    return [(f"{label}: the contact point is on pad {pad.name} (not before its start)", s - a.dot(d)),
+            (f"{label}: the contact point is on pad {pad.name} (not past its end)", b.dot(d) - s)]
 
 
 def contact_functions(shape, pairing: ContactPairing, motions, frame=None, disp=None) -> ContactFunctions:
@@ -390,6 +393,63 @@ def substitute_values(e, vals: dict, skip=frozenset()):
         else:
             plain[s] = v
     return e.xreplace(trig).xreplace(plain) if trig else e.xreplace(plain)
+
+
+def configuration_substitution(vals: dict, angles=(), displaced=None, rename=None):
+    r"""A function that puts a configuration's exact values into an expression, in one simultaneous substitution.
+
+    ``vals`` maps symbols to exact values, :class:`~symclosure.model.quantities.Angle` s or
+    solved angles (:meth:`~symclosure.model.hand.GraspMatrix.values`). An angle (a symbol of
+    ``angles``, a ``psi_`` coordinate, or a value that carries its cosine and sine) enters
+    through :math:`\cos` and :math:`\sin`, with their exact values; the cosines and sines of sums
+    (a phalanx at :math:`\theta_1 + \theta_2`) are first expanded, node by node, to those of
+    single symbols. ``displaced`` maps joint symbols to ``(kind, variable)``: the joint then
+    becomes :math:`\theta_0 + \delta` (:math:`\cos(\theta_0 + \delta) = c_0 \cos\delta - s_0 \sin\delta`,
+    a prismatic joint :math:`x_0 + \delta`), the displacement of order 2 (eq. 6, §V). ``rename``
+    maps further symbols (the object's displacements) to others, in the same pass.
+
+    >>> from symclosure.model.quantities import Angle
+    >>> a, x, d = sympy.symbols("a x d", real=True)
+    >>> at = configuration_substitution({a: Angle.from_tan_half("1/2"), x: 2}, angles=[a])
+    >>> at(x * sympy.cos(a) + sympy.sin(2 * a))
+    54/25
+    >>> configuration_substitution({a: Angle.from_tan_half("1/2")}, [a], {a: ("revolute", d)})(sympy.sin(a))
+    3*sin(d)/5 + 4*cos(d)/5
+    """
+    from symclosure.model.quantities import Angle
+
+    def cs(v):
+        if hasattr(v, "cs"):
+            return v.cs
+        if isinstance(v, Angle):
+            return v.cos, v.sin
+        return sympy.cos(v), sympy.sin(v)
+
+    displaced = displaced or {}
+    angles = set(angles)
+    rep = dict(rename or {})
+    for s, v in vals.items():
+        if s in displaced:
+            continue
+        if s in angles or s.name.startswith("psi_") or isinstance(v, Angle) or hasattr(v, "cs"):
+            c, si = cs(v)
+            rep[sympy.cos(s)], rep[sympy.sin(s)] = c, si
+        rep[s] = getattr(v, "expr", v)
+    for s, (kind, d) in displaced.items():
+        v = vals[s]
+        if kind == "revolute":
+            c, si = cs(v)
+            rep[sympy.cos(s)] = c * sympy.cos(d) - si * sympy.sin(d)
+            rep[sympy.sin(s)] = si * sympy.cos(d) + c * sympy.sin(d)
+            rep[s] = getattr(v, "expr", v) + d  # outside cos and sin (a member's position)
+        else:
+            rep[s] = getattr(v, "expr", v) + d
+
+    def at(e):
+        trig = {f: sympy.expand_trig(f) for f in e.atoms(sympy.sin, sympy.cos) if not f.args[0].is_Symbol}
+        return (e.xreplace(trig) if trig else e).xreplace(rep)
+
+    return at
 
 
 def phalanx_contact(grasp, pairing: ContactPairing, vals: dict) -> tuple:

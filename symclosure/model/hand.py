@@ -30,13 +30,15 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from fractions import Fraction
 from functools import cached_property
 from typing import Mapping
 
 import sympy
 
-from symclosure.errors import InputError
+from symclosure.errors import FloatInputError, InputError
 from symclosure.exact.parse import clip
+from symclosure.exact.sign import tidy
 from symclosure.model.contacts import Contact
 from symclosure.model.evaluate import CompiledMatrix
 from symclosure.model.fingers import Finger, distinct_items, finger_jacobian, phalanx_frames, phalanx_point
@@ -289,7 +291,15 @@ def palm_rows(grasp: Grasp) -> sympy.Matrix:
 
 @dataclass(frozen=True)
 class GraspMatrix:
-    """M (eq. 34) derived symbolically, with its blocks, names and compiled evaluator.
+    """M (eq. 34) of a grasp: its names, its blocks, and its exact value at configurations.
+
+    The symbolic M and its blocks P, J, S and the palm rows are derived, and M compiled
+    (:mod:`symclosure.model.evaluate`), on first use, once. Where every phalanx contact is
+    given by geometry, :meth:`at` needs neither until M is compiled: each contact's row is
+    then the exact gradient of its gap function at the configuration (eq. 6, 11, 34;
+    :func:`symclosure.order2.constraints.taylor2`), the same numbers in the same rows, and
+    certifying at one configuration skips the symbolic derivation. After the first
+    derivation (:attr:`evaluator`, a sweep) every configuration goes through the compiled M.
 
     Attributes
     ----------
@@ -307,26 +317,25 @@ class GraspMatrix:
     hand_class : HandClass
     """
 
-    matrix: sympy.ImmutableMatrix
     columns: tuple
     rows: tuple
-    P: sympy.ImmutableMatrix
-    J: sympy.ImmutableMatrix
-    S: sympy.ImmutableMatrix
     K: sympy.ImmutableMatrix
     L: sympy.ImmutableMatrix
-    palm: sympy.ImmutableMatrix
     angles: tuple
     coordinates: tuple
     closures: tuple
     notes: tuple
     hand_class: HandClass
-    evaluator: CompiledMatrix = field(repr=False, compare=False)
     closure_evaluator: CompiledMatrix = field(repr=False, compare=False)
-    check_evaluator: CompiledMatrix | None = field(default=None, repr=False, compare=False)
     check_labels: tuple = ()
     solver: object = field(default=None, repr=False, compare=False)
     path: str = ""
+    #: the grasp M is derived from
+    grasp: Grasp | None = field(default=None, repr=False, compare=False)
+    #: the contact checks (gap 0, on the feature and the pad) at zero displacement, in the order of ``check_labels``
+    checks: tuple = field(default=(), repr=False, compare=False)
+    #: the configuration symbols that M, a loop closure or a contact check may depend on
+    needed: frozenset = field(default=frozenset(), repr=False, compare=False)
 
     @property
     def g(self) -> int:
@@ -337,6 +346,48 @@ class GraspMatrix:
     def n_k(self) -> int:
         """Number of unilateral constraints (eq. 52), an equality counting as two."""
         return len(self.rows)
+
+    @cached_property
+    def _blocks(self) -> dict:
+        return _symbolic_blocks(self.grasp, self.K, self.L, set(self.angles) | set(self.coordinates))
+
+    @property
+    def matrix(self) -> sympy.ImmutableMatrix:
+        """M, symbolic in the configuration (derived on first use)."""
+        return self._blocks["M"]
+
+    @property
+    def P(self) -> sympy.ImmutableMatrix:
+        return self._blocks["P"]
+
+    @property
+    def J(self) -> sympy.ImmutableMatrix:
+        return self._blocks["J"]
+
+    @property
+    def S(self) -> sympy.ImmutableMatrix:
+        return self._blocks["S"]
+
+    @property
+    def palm(self) -> sympy.ImmutableMatrix:
+        return self._blocks["palm"]
+
+    @cached_property
+    def evaluator(self) -> CompiledMatrix:
+        """M compiled, for exact evaluation at configurations (a singular entry is named)."""
+        return CompiledMatrix(self.matrix, self.angles, self.coordinates, rows=self.rows, columns=self.columns)
+
+    @cached_property
+    def check_evaluator(self) -> CompiledMatrix | None:
+        """The contact checks compiled (None without geometric contacts)."""
+        if not self.checks:
+            return None
+        return CompiledMatrix(sympy.Matrix([[e] for e in self.checks]), self.angles, self.coordinates)
+
+    @property
+    def direct(self) -> bool:
+        """True when :meth:`at` takes M from the gap functions (every phalanx contact geometric, M not compiled)."""
+        return "evaluator" not in self.__dict__ and _direct(self.grasp)
 
     def symbol(self, name: str) -> sympy.Symbol:
         for s in self.angles + self.coordinates:
@@ -384,17 +435,28 @@ class GraspMatrix:
 
     def evaluator_symbols(self) -> set:
         """The configuration symbols that M, a loop closure or a contact check depends on."""
-        out = set(self.evaluator.used) | set(self.closure_evaluator.used)
-        return out | (set(self.check_evaluator.used) if self.check_evaluator is not None else set())
+        return set(self.needed)
 
     def check_contacts(self, vals) -> None:
         """Prove every geometric contact at exact values (gap 0, on its feature and pad), or raise."""
-        if self.check_evaluator is None:
+        if not self.checks:
             return
         from symclosure.model.geometry import check_contacts
 
-        E = self.check_evaluator.exact(vals)
-        check_contacts(None, [E[i, 0] for i in range(E.rows)], self.check_labels)
+        if "check_evaluator" in self.__dict__:  # compiled (a sweep)
+            E = self.check_evaluator.exact(vals)
+            values = [E[i, 0] for i in range(E.rows)]
+        else:  # one configuration: the values put in, as the compiled checks would evaluate them
+            from symclosure.model.geometry import configuration_substitution
+
+            put = configuration_substitution(vals, self.angles)
+            values = [put(e) for e in self.checks]
+            if any(v.has(*_UNDEFINED) for v in values):  # singular there: the compiled checks name the entry
+                E = self.check_evaluator.exact(vals)
+                values = [E[i, 0] for i in range(E.rows)]
+            else:
+                values = [_entry(v) for v in values]
+        check_contacts(None, values, self.check_labels)
 
     def _check_closures(self, vals) -> None:
         if not self.closures:
@@ -410,19 +472,128 @@ class GraspMatrix:
             raise InputError(f"configuration: {name} does not close at this configuration; give the "
                              f"transmission coordinates that close it")
 
-    def rational_at(self, configuration: Mapping):
-        """M at a configuration as rows of Fractions, or None if M is irrational there."""
+    @cached_property
+    def _direct_memo(self) -> dict:
+        return {}
+
+    def _exact(self, configuration: Mapping) -> sympy.Matrix:
+        key = _memo_key(configuration) if self.direct else None
+        if key is not None and key in self._direct_memo:  # the same configuration again (order 2 after order 1)
+            return self._direct_memo[key].copy()
         vals = self.values(configuration)
         self._check_closures(vals)
         self.check_contacts(vals)
-        return self.evaluator.rational(vals)
+        if self.direct:
+            M = _direct_matrix(self, vals)
+            if M is not None:
+                if key is not None:
+                    if len(self._direct_memo) >= 8:
+                        self._direct_memo.pop(next(iter(self._direct_memo)))
+                    self._direct_memo[key] = M.copy()
+                return M
+        return self.evaluator.exact(vals)  # also where a gradient is undefined: the compiled M names the entry
+
+    def rational_at(self, configuration: Mapping):
+        """M at a configuration as rows of Fractions, or None if M is irrational there."""
+        if not self.direct:
+            vals = self.values(configuration)
+            self._check_closures(vals)
+            self.check_contacts(vals)
+            return self.evaluator.rational(vals)
+        M = self._exact(configuration)
+        if not all(x.is_Rational for x in M):
+            return None
+        return tuple(tuple(Fraction(int(x.p), int(x.q)) for x in M.row(i)) for i in range(M.rows))
 
     def at(self, configuration: Mapping) -> sympy.Matrix:
         """M at a configuration, exactly (a sympy Matrix, rational or algebraic)."""
-        vals = self.values(configuration)
-        self._check_closures(vals)
-        self.check_contacts(vals)
-        return self.evaluator.exact(vals)
+        return self._exact(configuration)
+
+
+_UNDEFINED = (sympy.zoo, sympy.nan, sympy.oo, -sympy.oo)
+
+
+def _memo_key(configuration: Mapping):
+    """A configuration given by texts and integers as a hashable key, or None (then it is not remembered)."""
+    items = []
+    for k, v in configuration.items():
+        if isinstance(v, bool) or not isinstance(v, (str, int)) or not isinstance(k, (str, sympy.Symbol)):
+            return None
+        items.append((str(k), type(v).__name__, str(v)))
+    return tuple(sorted(items))
+
+
+def _entry(v) -> sympy.Expr:
+    """An exact entry as the compiled evaluator gives it (rational, else tidied; no float)."""
+    if v.is_Rational:
+        return v
+    if v.atoms(sympy.Float):
+        raise FloatInputError(f"a float {v} reached the exact evaluator of M; give exact values")
+    return tidy(v)
+
+
+def _direct(grasp) -> bool:
+    """Every contact on a phalanx is given by geometry (its row of M is the gradient of its gap)."""
+    return grasp is not None and bool(grasp.pairings) and all(c.on_palm for c in grasp.contacts)
+
+
+def _direct_matrix(gm: GraspMatrix, vals) -> sympy.Matrix | None:
+    r"""M at exact values from the gap functions, in the rows of :func:`constraint_matrix`; None where undefined.
+
+    A geometric contact's row is :math:`\nabla\varphi(w_0)` (eq. 6, 11, 34): the configuration's
+    values put into its gap function, each joint displaced
+    (:func:`~symclosure.model.geometry.configuration_substitution`), then the exact 1-jet at zero
+    displacement (:func:`~symclosure.order2.constraints.taylor2`). K, L and the palm rows placed
+    by hand are the symbolic blocks at the values.
+    """
+    from symclosure.model.geometry import configuration_substitution, displacement_symbols
+    from symclosure.order2.constraints import taylor2
+
+    grasp = gm.grasp
+    obj, hand = grasp.object, grasp.hand
+    disp = displacement_symbols(obj.motions)
+    delta = {j.symbol: (j.kind, sympy.Symbol(f"_d_{j.name}", real=True)) for f in hand.fingers for j in f.joints}
+    variables = [disp[m] for m in obj.motions] + [d for _, d in delta.values()]
+    zero = (sympy.Integer(0),) * len(variables)
+    put = configuration_substitution(vals, gm.angles, delta)
+
+    def gradient(name: str):
+        phi = put(grasp.contact_functions[name].phi)
+        jet = taylor2(phi, variables, zero)
+        if jet is None:
+            p = dict(zip(variables, zero))
+            row = [sympy.diff(phi, v).xreplace(p) for v in variables]
+            if any(x.has(*_UNDEFINED) for x in row):
+                return None
+        else:
+            row = [jet[1].get(k, sympy.Integer(0)) for k in range(len(variables))]
+        return [_entry(x) for x in row]
+
+    rows = []
+    for _, _, c in _phalanges(grasp):
+        if c is not None:
+            r = gradient(c.name)
+            if r is None:
+                return None
+            rows.append(r)
+    plain = configuration_substitution(vals, gm.angles)
+    d, n_p = obj.d, hand.n_p
+    for B in (gm.K, gm.L):
+        for i in range(B.rows):
+            rows.append([sympy.Integer(0)] * d + [_entry(plain(x)) for x in B.row(i)])
+    for c in grasp.contacts:  # palm contacts placed by hand
+        if c.on_palm:
+            rows.append([_entry(plain(x)) for x in contact_row(obj, c.point, c.normal)] + [sympy.Integer(0)] * n_p)
+    for c in grasp.pairings:
+        if c.on_palm:
+            r = gradient(c.name)
+            if r is None:
+                return None
+            rows.append(r[:d] + [sympy.Integer(0)] * n_p)
+    M = sympy.Matrix(rows) if rows else sympy.zeros(0, d + n_p)
+    if any(x.has(*_UNDEFINED) for x in M):
+        return None
+    return M
 
 
 _BARE = re.compile(r"\s*[+-]?(\d+(\.\d*)?|\.\d+)(\s*/\s*\d+)?\s*")
@@ -446,8 +617,35 @@ def _refuse_bare_angle(value, where: str) -> None:
                      f"(or an expression in pi such as \"pi/6\", or \"tan_half:1/3\")")
 
 
+def _symbolic_blocks(grasp: Grasp, K, L, known: set | None = None) -> dict:
+    """P, J, S, the palm rows and M (eq. 34), symbolic in the configuration (M's symbols checked against ``known``)."""
+    hand, obj = grasp.hand, grasp.object
+    P = projection_matrix(grasp)
+    J = hand_jacobian(grasp)
+    S = selection_matrix(grasp)
+    Np = palm_rows(grasp)
+    d, n_p = obj.d, hand.n_p
+    blocks = [sympy.Matrix.hstack(S * P, -(S * J)).applyfunc(sympy.expand)]
+    if K.rows:
+        blocks.append(sympy.Matrix.hstack(sympy.zeros(K.rows, d), K))
+    if L.rows:
+        blocks.append(sympy.Matrix.hstack(sympy.zeros(L.rows, d), L))
+    if Np.rows:
+        blocks.append(sympy.Matrix.hstack(Np, sympy.zeros(Np.rows, n_p)))
+    M = sympy.Matrix.vstack(*blocks)
+    extra = sorted(M.free_symbols - known, key=str) if known is not None else ()
+    if extra:
+        raise InputError(f"grasp {grasp.name}: M depends on {', '.join(map(str, extra))}, which are not joints, "
+                         f"object pose or transmission coordinates")
+    return {"M": sympy.ImmutableMatrix(M), "P": sympy.ImmutableMatrix(P), "J": sympy.ImmutableMatrix(J),
+            "S": sympy.ImmutableMatrix(S), "palm": sympy.ImmutableMatrix(Np)}
+
+
 def constraint_matrix(grasp: Grasp) -> GraspMatrix:
     r"""Derive M (eq. 34) and its blocks symbolically, and compile it.
+
+    Where every phalanx contact is given by geometry, the symbolic M is derived on
+    first use only (:class:`GraspMatrix`).
 
     Examples
     --------
@@ -476,21 +674,8 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
     """
     hand, obj = grasp.hand, grasp.object
     G = hand.graph
-    P = projection_matrix(grasp)
-    J = hand_jacobian(grasp)
-    S = selection_matrix(grasp)
     K, knames, knotes = unidirectional_matrix(G)
     L, lnames, lnotes = lock_rows(G)
-    Np = palm_rows(grasp)
-    d, n_p = obj.d, hand.n_p
-    blocks = [sympy.Matrix.hstack(S * P, -(S * J)).applyfunc(sympy.expand)]
-    if K.rows:
-        blocks.append(sympy.Matrix.hstack(sympy.zeros(K.rows, d), K))
-    if L.rows:
-        blocks.append(sympy.Matrix.hstack(sympy.zeros(L.rows, d), L))
-    if Np.rows:
-        blocks.append(sympy.Matrix.hstack(Np, sympy.zeros(Np.rows, n_p)))
-    M = sympy.Matrix.vstack(*blocks)
     rows = []
     for f, i, c in _phalanges(grasp):
         if c is not None:
@@ -505,7 +690,19 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
     others += [pose[m] for m in ("u_x", "u_y", "u_z")]
     closures = tuple(G.graph["closures"])
     known = set(angles) | set(others)
-    extra = sorted((M.free_symbols | set().union(*[F.free_symbols for _, F in closures])) - known, key=str)
+    direct = _direct(grasp)
+    if direct:  # M's symbols are among those of the gap functions, K, L and the palm rows placed by hand
+        from symclosure.model.geometry import displacement_symbols
+
+        used = set(K.free_symbols) | set(L.free_symbols)
+        used |= set().union(*[grasp.contact_functions[c.name].phi.free_symbols for c in grasp.pairings])
+        used |= set().union(*[contact_row(obj, c.point, c.normal).free_symbols for c in grasp.contacts])
+        used -= set(displacement_symbols(obj.motions).values())
+        blocks = None
+    else:
+        blocks = _symbolic_blocks(grasp, K, L)
+        used = set(blocks["M"].free_symbols)
+    extra = sorted((used | set().union(*[F.free_symbols for _, F in closures])) - known, key=str)
     if extra:
         raise InputError(f"grasp {grasp.name}: M depends on {', '.join(map(str, extra))}, which are not joints, "
                          f"object pose or transmission coordinates")
@@ -526,17 +723,18 @@ def constraint_matrix(grasp: Grasp) -> GraspMatrix:
             raise InputError(f"grasp {grasp.name}: the contacts depend on {', '.join(map(str, extra))}, which are "
                              f"not joints or object pose coordinates")
     solver = _loop_solver(hand) if any(d.kind == "four_bar" and d.assembly for d in hand.transmission.drives) else None
-    ev = CompiledMatrix(M, angles, others, rows=tuple(rows), columns=columns)  # a singular entry is named
-    chk = CompiledMatrix(sympy.Matrix([[e] for e in checks]), angles, others) if checks else None
     cev = CompiledMatrix(sympy.Matrix([[F] for _, F in closures]) if closures else sympy.zeros(0, 1), angles, others)
-    return GraspMatrix(
-        matrix=sympy.ImmutableMatrix(M), columns=columns, rows=tuple(rows),
-        P=sympy.ImmutableMatrix(P), J=sympy.ImmutableMatrix(J), S=sympy.ImmutableMatrix(S),
-        K=sympy.ImmutableMatrix(K), L=sympy.ImmutableMatrix(L), palm=sympy.ImmutableMatrix(Np),
+    needed = used | set(cev.used) | set().union(*[e.free_symbols for e in checks])
+    gm = GraspMatrix(
+        columns=columns, rows=tuple(rows), K=sympy.ImmutableMatrix(K), L=sympy.ImmutableMatrix(L),
         angles=tuple(angles), coordinates=tuple(others), closures=closures,
-        notes=tuple(knotes + lnotes), hand_class=hand_class(G), evaluator=ev, closure_evaluator=cev,
-        check_evaluator=chk, check_labels=tuple(labels), solver=solver,
+        notes=tuple(knotes + lnotes), hand_class=hand_class(G), closure_evaluator=cev,
+        check_labels=tuple(labels), solver=solver, grasp=grasp, checks=tuple(checks), needed=frozenset(needed),
     )
+    if blocks is not None:  # contacts placed by hand: M derived and compiled now
+        gm.__dict__["_blocks"] = blocks
+        gm.evaluator  # noqa: B018 - compiled now, so that an entry that cannot be compiled is refused here
+    return gm
 
 
 def _loop_solver(hand: Hand):

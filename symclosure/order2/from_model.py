@@ -29,19 +29,9 @@ from symclosure.order2.constraints import ConstraintSystem
 __all__ = ["system_from_model"]
 
 
-def _cs(v):
-    from symclosure.model.quantities import Angle
-
-    if hasattr(v, "cs"):
-        return v.cs
-    if isinstance(v, Angle):
-        return v.cos, v.sin
-    return sympy.cos(v), sympy.sin(v)
-
-
 def system_from_model(model, assignments=None) -> ConstraintSystem:
     """The :class:`~symclosure.order2.constraints.ConstraintSystem` of a model at a configuration (module docstring)."""
-    from symclosure.model.geometry import displacement_symbols
+    from symclosure.model.geometry import configuration_substitution, displacement_symbols
     from symclosure.model.transmission import velocity_row
 
     path = model.path or model.name
@@ -61,29 +51,8 @@ def system_from_model(model, assignments=None) -> ConstraintSystem:
     final = {m: sympy.Symbol(m, real=True) for m in motions} | {j.name: sympy.Symbol(j.name, real=True)
                                                                 for j in joints}
     dj = {j.symbol: final[j.name] for j in joints}
-    rep = {disp[m]: final[m] for m in motions}
-    for s, v in vals.items():
-        if s in dj:
-            continue
-        if s.name.startswith("psi_") or s in gm.angles:
-            c, si = _cs(v)
-            rep[sympy.cos(s)], rep[sympy.sin(s)] = c, si
-        rep[s] = getattr(v, "expr", v)
-    for j in joints:
-        v, d = vals[j.symbol], dj[j.symbol]
-        if j.kind == "revolute":
-            c, si = _cs(v)
-            rep[sympy.cos(j.symbol)] = c * sympy.cos(d) - si * sympy.sin(d)
-            rep[sympy.sin(j.symbol)] = si * sympy.cos(d) + c * sympy.sin(d)
-            rep[j.symbol] = getattr(v, "expr", v) + d  # outside cos and sin (a member's position)
-        else:
-            rep[j.symbol] = v + d
-
-    def at_w(e):
-        # cos and sin of sums (a phalanx at theta_1 + theta_2) expanded to those of single symbols, which
-        # ``rep`` replaces; only the trigonometric nodes are rewritten (expand_trig of the whole tree is slow)
-        trig = {f: sympy.expand_trig(f) for f in e.atoms(sympy.sin, sympy.cos) if not f.args[0].is_Symbol}
-        return (e.xreplace(trig) if trig else e).xreplace(rep)
+    at_w = configuration_substitution(vals, gm.angles, {j.symbol: (j.kind, dj[j.symbol]) for j in joints},
+                                      {disp[m]: final[m] for m in motions})
 
     names, phis, relative = [], [], []
     for c in grasp.pairings:
