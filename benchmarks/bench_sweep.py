@@ -143,6 +143,7 @@ def _loop(n: int, reload_every_point: bool) -> dict:
     gm = model.matrix
     setup = time.perf_counter() - t0
     t1 = time.perf_counter()
+    c1 = _cpu()
     counts = {}
     for k in range(n):
         u = Fraction(-1, 2) + Fraction(k, max(n - 1, 1))
@@ -158,7 +159,7 @@ def _loop(n: int, reload_every_point: bool) -> dict:
             v = certify_second_order(system_from_model(model, at)).verdict.value
         counts[v] = counts.get(v, 0) + 1
     return {"case": "loop-reload" if reload_every_point else "loop-once", "points": n, "setup_s": setup,
-            "run_s": time.perf_counter() - t1, "statuses": counts}
+            "run_s": time.perf_counter() - t1, "cpu_s": _cpu() - c1, "statuses": counts}
 
 
 def _child(args: list[str]) -> dict:
@@ -199,8 +200,8 @@ def main() -> None:
         text = (f"  {r['points']:,} points, {r.get('workers', 1)} worker(s): {r['run_s']:.1f} s "
                 f"({1000 * per:.0f} ms a point) + setup {r['setup_s']:.1f} s; {r['statuses']}")
         if "cpu_s" in r:
-            text += (f"\n  CPU {r['cpu_s']:.1f} s: {1000 * r['cpu_s'] / r['points']:.0f} ms a point, "
-                     f"{1000 * r['cpu_s'] / r['points'] / r.get('workers', 1):.0f} ms a point a worker")
+            text += (f"\n  CPU {r['cpu_s']:.1f} s (all processes): {1000 * r['cpu_s'] / r['points']:.0f} ms a point; "
+                     f"on {r.get('workers', 1)} idle core(s) about {r['cpu_s'] / r.get('workers', 1):.1f} s")
         if target_points and target_points != r["points"]:
             text += f"\n  -> {target_points:,} points: about {per * target_points:.0f} s (extrapolated)"
         if goal:
