@@ -108,6 +108,12 @@ def _log10(x) -> float:
     return math.log10(v) if v > 0 and math.isfinite(v) else (0.0 if v == 0 else math.inf)
 
 
+def _clip_int(q) -> str:
+    """An integer's text, or its digit count when it is long (never a whole huge integer in a message)."""
+    t = str(q)
+    return t if len(t) <= 20 else f"of {len(t)} digits"
+
+
 def _screen(raw, text: str, what: str):
     for node in sympy.preorder_traversal(raw):
         if isinstance(node, sympy.Pow) and node.exp.is_number:
@@ -178,6 +184,10 @@ def parse(text, names: dict, what: str, functions: dict | None = None) -> sympy.
         raise _Refused(f"{what}: cannot read {echo(text)} ({echo(str(exc))})") from None
     if not isinstance(e, sympy.Expr):
         raise _Refused(f"{what}: {echo(text)} is not a number or expression")
+    for node in e.atoms(sympy.Pow):  # sqrt(sqrt(...)) is one root of index 2**depth once evaluated
+        if node.exp.is_Rational and int(node.exp.q) > MAX_ALGEBRAIC_DEGREE:
+            raise _Refused(f"{what}: {echo(text)} takes a root of index {_clip_int(node.exp.q)}, beyond the "
+                           f"verifier's limit MAX_ALGEBRAIC_DEGREE = {MAX_ALGEBRAIC_DEGREE}")
     for atom in e.atoms(sympy.Rational):
         if _digits(Fraction(int(atom.p), int(atom.q))) > MAX_DIGITS:
             raise _Refused(f"{what}: {echo(text)} makes a number of more than MAX_DIGITS = {MAX_DIGITS} digits")

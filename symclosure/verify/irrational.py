@@ -701,7 +701,7 @@ def check_irrational_report(matrix, report: dict) -> CheckResult:
                            "(every claim above is proved at the checker's own precision)")
     except _Fail as exc:
         return CheckResult(False, (str(exc),), ())
-    except (TypeError, AttributeError, KeyError, IndexError, ValueError, ZeroDivisionError) as exc:
+    except (TypeError, AttributeError, KeyError, IndexError, ValueError, ZeroDivisionError, OverflowError) as exc:
         # Last resort: a malformed field the checks above did not name; never an exception.
         return CheckResult(False, (f"malformed report ({type(exc).__name__}: {exc})",), ())
     return CheckResult(True, (), tuple(checked))
