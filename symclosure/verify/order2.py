@@ -547,6 +547,31 @@ def _zero_bits_of(A, c=0):
         return None
 
 
+def _row_bounds(A):
+    """(D, [(h_i, L_i)]) for the rows of A (all algebraic, D <= MAX_ALGEBRAIC_DEGREE), or None: L_i the
+    product of the row's denominator bounds and h_i the norm of L_i row_i's conjugate bounds. For any
+    square submatrix on rows R (and any columns), det = A_d / N_d with N_d <= prod_R L_i and every
+    conjugate of A_d at most prod_R h_i (Hadamard; a sub-row's norm is at most the row's), the bound of
+    :func:`_zero_bits_of` for c = 0 over the whole rows."""
+    D = _Oracle._field_degree([x for row in A for x in row])
+    if D is None or D > MAX_ALGEBRAIC_DEGREE:
+        return None
+
+    def bound():
+        out = []
+        for row in A:
+            hb = [_hb(x, D) for x in row]
+            L = math.prod(n for _u, n in hb)
+            if L.bit_length() > 4 * LIMIT_BITS:
+                raise _NotAlgebraic("a denominator bound beyond 4 LIMIT_BITS bits")
+            out.append((arb(sum(((u * (L // n)) ** 2 for u, n in hb), arb(0)).sqrt().upper()), L))
+        return out
+    try:
+        return D, _at(64, bound)
+    except _NotAlgebraic:
+        return None
+
+
 def _det_sign(A, c=0) -> int | None:
     """The sign of det(A) - c (A square, entries and c numbers proved defined), or None when not proved.
 
@@ -637,11 +662,22 @@ def _rank_exactly(rows, what: str) -> int:
     if len(I) == r and (r == 0 or _det_sign([[A[i][j] for j in J] for i in I]) in (1, -1)):
         Ib, Jc = [b for b in range(m) if b not in I], [c for c in range(n) if c not in J]
         pairs = [(b, c) for b in Ib for c in Jc]
-        bits = {}
-        for b, c in pairs:
-            bits[b, c] = _zero_bits_of([[A[i][j] for j in sorted(J + [c])] for i in sorted(I + [b])])
-        if None not in bits.values() and _schur_zero(A, I, J, Ib, Jc, bits):
-            return r
+        rows_ = _row_bounds(A)  # one bound per row, for all the bordered minors of its rows
+        if rows_ is not None:
+            D, hl = rows_
+            H, N = arb(1), 1
+            for i in I:
+                H, N = H * hl[i][0], N * hl[i][1]
+
+            def bits_of(b):
+                try:
+                    return _at(64, lambda: _zero_bits(arb((H * hl[b][0]).upper()), N * hl[b][1], D))
+                except _NotAlgebraic:
+                    return None
+            by_row = {b: bits_of(b) for b in Ib}
+            bits = {(b, c): by_row[b] for b, c in pairs}
+            if None not in bits.values() and _schur_zero(A, I, J, Ib, Jc, bits):
+                return r
     return _rank(A, what)
 
 

@@ -169,6 +169,10 @@ def test_rank_bounds():
     A = [[_entry(rng) for _ in range(9)] for _ in range(6)]
     A += [[a + SQ[5] * b for a, b in zip(A[k], A[k + 1])] for k in range(3)]  # 9 x 9 of rank 6
     assert _rank_exactly(A, "A") == 6
+    # transcendental rows: no separation bound, so the bounded exact elimination decides
+    s1, c1 = sympy.sin(1), sympy.cos(1)
+    assert _rank_exactly([[s1, c1], [2 * s1, 2 * c1]], "A") == 1
+    assert _rank_exactly([[s1, c1], [c1, s1]], "A") == 2
 
 
 def test_the_exact_elimination_is_bounded(monkeypatch):
