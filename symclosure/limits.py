@@ -23,6 +23,7 @@ __all__ = [
     "MAX_ROWS",
     "MAX_SERIES_ORDER",
     "MAX_STEP_DIGITS",
+    "MAX_SUBSTITUTED_NODES",
     "MAX_SWEEP_POINTS",
     "PLOT_STEP",
     "SERIES_ORDER",
@@ -55,6 +56,11 @@ MAX_NESTING = 100
 
 #: Most operators (``+ - * / ** ^``) in one expression.
 MAX_OPERATORS = 1_000
+
+#: Most expression nodes of one expression of a model or constraint-system file with its
+#: ``[definitions]`` substituted (counted before substituting, each definition once): a chain
+#: ``d_k = d_{k-1}*d_{k-1} + d_{k-1}`` doubles at each line, and 20 lines of 1 kB ran for minutes.
+MAX_SUBSTITUTED_NODES = 40_000
 
 #: Most decimal digits of an integer in an entry: written out, as the numerator or denominator of
 #: a decimal (``1e-30`` has 31), or produced by an integer power such as ``10**500``.

@@ -54,7 +54,8 @@ from pathlib import Path
 
 import sympy
 
-from symclosure.errors import InputError
+from symclosure import limits
+from symclosure.errors import InputError, LimitError
 from symclosure.exact.parse import clip
 from symclosure.files import parse_toml, read_text
 from symclosure.model.contacts import Contact
@@ -116,6 +117,7 @@ class _Reader:
         self.path = path
         self.symbols: dict[str, sympy.Symbol] = {}
         self.definitions: dict[sympy.Symbol, sympy.Expr] = {}
+        self.sizes: dict[sympy.Symbol, int] = {}  # a definition's nodes with the definitions substituted
         self.parameters: dict[sympy.Symbol, sympy.Expr] = {}
 
     def err(self, key: str, msg: str) -> InputError:
@@ -147,14 +149,23 @@ class _Reader:
         return value
 
     def expr(self, value, key: str) -> sympy.Expr:
+        return self.sized_expr(value, key)[0]
+
+    def sized_expr(self, value, key: str) -> tuple[sympy.Expr, int]:
+        """The expression with the definitions and parameters in it, and its nodes (bounded before substituting)."""
         if isinstance(value, bool) or not isinstance(value, (int, str, decimal.Decimal)):
             raise self.err(key, f"expected an exact number or expression (e.g. 2, \"3/2\", \"sqrt(3)/2\"), "
                                 f"got {_kind(value)}")
         names = {**self.symbols, **{str(s): s for s in self.definitions}, **{str(s): s for s in self.parameters}}
         e = exact_expr(value, f"{self.path}: {key}", names)
+        n = sum(self.sizes.get(x, 1) for x in sympy.preorder_traversal(e))
+        if n > limits.MAX_SUBSTITUTED_NODES:
+            raise LimitError(f"{self.path}: {key}: with its definitions substituted it has more than "
+                             f"symclosure.limits.MAX_SUBSTITUTED_NODES = {limits.MAX_SUBSTITUTED_NODES:,} expression "
+                             f"nodes (definitions used again and again)")
         if self.definitions:
             e = e.xreplace(self.definitions)
-        return e.xreplace(self.parameters) if self.parameters else e
+        return (e.xreplace(self.parameters) if self.parameters else e), n
 
     def resolve(self, value, key: str):
         """A string that names a parameter, as the text of its exact value (for readers that parse text)."""
@@ -296,7 +307,8 @@ def loads(text: str, path: str = "<string>", parameters: dict | None = None) -> 
     for dname, dval in defs.items():
         if not dname.isidentifier() or dname in r.symbols or any(str(p) == dname for p in r.parameters):
             raise r.err(f"definitions.{dname}", "expected a new name (not a joint, pose coordinate or parameter)")
-        r.definitions[sympy.Symbol(dname, real=True)] = r.expr(dval, f"definitions.{dname}")
+        s = sympy.Symbol(dname, real=True)
+        r.definitions[s], r.sizes[s] = r.sized_expr(dval, f"definitions.{dname}")
 
     # fingers
     fingers = []
