@@ -139,7 +139,8 @@ def _eval(e) -> arb:
             n = int(ex)
             return b**n if n >= 0 else 1 / b ** (-n)
         if isinstance(ex, sympy.Rational):
-            r = b.root(int(ex.q))
+            q = int(ex.q)  # arb.root takes a machine word; exp(log(b)/q) encloses the same root beyond it
+            r = b.root(q) if q < 2**62 else (b.log() / q).exp()
             n = int(ex.p)
             return r**n if n >= 0 else 1 / r ** (-n)
         return (_eval(ex) * b.log()).exp()

@@ -208,6 +208,11 @@ def _check_result(expr, text: str, where: str) -> None:
     for r in expr.atoms(sympy.Rational):
         if max(_digits(int(r.p)), _digits(int(r.q))) > limits.MAX_DIGITS + 1:
             raise _limit(where, text, "evaluates to a number with too many digits", "MAX_DIGITS")
+    for node in expr.atoms(sympy.Pow):  # sqrt(sqrt(...)) evaluates to one root of index 2**depth
+        if node.exp.is_Rational and int(node.exp.q) > limits.MAX_ALGEBRAIC_DEGREE:
+            q = str(node.exp.q)
+            raise _limit(where, text, f"takes a root of index {q if len(q) <= 20 else f'of {len(q)} digits'}",
+                         "MAX_ALGEBRAIC_DEGREE")
 
 
 def parse_expression(text: str, where: str = "", symbols: dict | None = None):
