@@ -1,9 +1,10 @@
 """The sweep's speed work changes no result (issue 13, speed): every row, digest included, equals the row
 recorded before it.
 
-``data/golden/rows.json`` was written by the code of commit 505df06 (before the speed work) with
-``python tests/sweep/test_same_rows.py --write`` on the model files copied beside it (copies, so
-that an edit of ``derivations/`` does not move the digests, which include each file's SHA-256). A
+``data/golden/rows.json`` was written with ``python tests/sweep/test_same_rows.py --write`` by the
+code of commit 231de2b with the three files of the speed work (sweep/point.py, model/evaluate.py,
+core/margin.py) as they were at 505df06, on the model files copied beside it (copies, so that an
+edit of ``derivations/`` does not move the digests, which include each file's SHA-256). A
 row's digest is the SHA-256 of the point's full report (M's exact texts, both certificates, the
 margin with its primal and dual): equal digests mean equal reports. Covered: irrational M on the
 algebraic path with margins (Fig. 3d, jaws following the box, Fig. 4 at 60 deg), order 2 where
