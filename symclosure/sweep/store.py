@@ -196,6 +196,23 @@ def _float(x) -> bool:
     return isinstance(x, float) and math.isfinite(x)
 
 
+def _margin_float(text: str):
+    """The float of an exact margin text, as the sweep writes it (:func:`symclosure.sweep.point.evaluate_point`)."""
+    from fractions import Fraction
+
+    from symclosure.exact.parse import parse_real
+
+    try:
+        v = parse_real(text, "margin")
+    except ValueError:  # an InputError: not an exact number, so no float can go with it
+        return None
+    if isinstance(v, Fraction):
+        return float(v)
+    import sympy
+
+    return float(sympy.N(v, 17))
+
+
 def check_row(spec, row, line: str, reverify: bool = True) -> str | None:
     """What is wrong with a resumed ``row`` and its report ``line`` (JSON), or None.
 
@@ -240,6 +257,8 @@ def check_row(spec, row, line: str, reverify: bool = True) -> str | None:
     if (row["margin"] is None) != (row["margin_float"] is None) or not (
             row["margin_float"] is None or _float(row["margin_float"])):
         return f"margin_float {row['margin_float']!r} does not go with margin {row['margin']!r}"
+    if row["margin"] is not None and row["margin_float"] != _margin_float(row["margin"]):
+        return f"margin_float {row['margin_float']!r} is not the float of margin {row['margin']!r}"
     if not isinstance(row["digest"], str) or not _HEX64.fullmatch(row["digest"]):
         return f"digest {row['digest']!r} is not a SHA-256 (64 lower-case hex digits)"
     try:

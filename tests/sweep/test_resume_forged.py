@@ -223,3 +223,18 @@ def test_a_genuine_undetermined_at_order_one_in_an_order_two_sweep_resumes(tmp_p
     assert df.loc[0, "reason"].startswith("order 2 needs the contacts given by shapes")
     again = symclosure.sweep(fig2b, ["x_1=0..1:2"], resume=tmp_path, margin=False)
     assert list(again["digest"]) == list(df["digest"])
+
+
+def test_a_margin_float_that_is_not_the_float_of_the_margin_is_refused(tmp_path):
+    """Adversarial finding F14: the float column (the table's, the --plot strip's) is checked like the coordinates'."""
+    fig3c = Path(__file__).resolve().parents[2] / "derivations" / "fig3c.toml"  # form-closed, margin 1/4
+    df = symclosure.sweep(fig3c, ["x_1=-1..1:3"], resume=tmp_path)
+    assert list(df["margin"]) == ["1/4"] * 3 and list(df["margin_float"]) == [0.25] * 3
+    rp = tmp_path / "chunk-0000002.json"
+    rows = json.loads(rp.read_text())
+    rows[0]["margin_float"] = 0.3
+    rp.write_text(json.dumps(rows))
+    for reverify in (True, False):
+        with pytest.raises(InputError, match=r"chunk-0000002\.json: point 2: margin_float 0\.3 is not the float of "
+                                             r"margin '1/4'"):
+            symclosure.sweep(fig3c, ["x_1=-1..1:3"], resume=tmp_path, reverify=reverify)
