@@ -934,7 +934,7 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
                     raise _Fail(f"form[{a}][{b}] is not (sum weights Hess phi)[{a}][{b}] = "
                                 f"{_show(_expand(Q[a, b]))}")
     Zm = sympy.Matrix(Z).T if Z else sympy.zeros(g, 0)
-    R = (Zm.T * Q * Zm).applyfunc(_expand)
+    R = Zm.T * Q * Zm  # unexpanded: each entry is proved equal to the reported one by a zero test
     rep = _list(so.get("reduced_form"), "reduced_form", k)
     Rr = []  # the reported reduced form, each entry proved equal to R's: its minors are R's
     for a in range(k):
