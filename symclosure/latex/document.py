@@ -30,7 +30,7 @@ import sympy
 
 from symclosure.errors import InputError, UnsupportedEntryError
 from symclosure.files import read_text, write_outputs
-from symclosure.latex import comparisons
+from symclosure.latex import comparisons, layout
 from symclosure.latex.printer import latex, velocity
 
 __all__ = [
@@ -148,16 +148,31 @@ class _Doc:
         if simplify and M.free_symbols:
             M = M.applyfunc(_display)
         small = M.cols > 8
-        s = latex(M)
-        if len(s) <= _LONG or not M.free_symbols:
-            self.eq(f"{lhs} = {s}", tag, small)
-            return
-        aux = sympy.numbered_symbols("xi_", start=1, real=True)
-        temps, (reduced,) = sympy.cse([M], symbols=aux, optimizations=None)
-        temps, reduced = _inline_trivial(temps, reduced)
-        self.eq(f"{lhs} = {latex(reduced)}", tag, small)
-        self.label("where")
-        self.align([f"{latex(t)} &= {latex(e)}" for t, e in temps])
+        temps = []
+        if len(latex(M)) > _LONG and M.free_symbols:
+            aux = sympy.numbered_symbols("xi_", start=1, real=True)
+            temps, (M,) = sympy.cse([M], symbols=aux, optimizations=None)
+            temps, M = _inline_trivial(temps, M)
+        # entries too wide for the line are named xi_k, and their definitions broken over lines (issue 14)
+        M, temps = layout.fit_matrix(M, temps, layout.LINE, _SMALL if small and not self.fragment else 1.0, lhs)
+        self.eq(f"{lhs} = {latex(M)}", tag, small)
+        if temps:
+            self.label("where")
+            self.align(_aux_lines(temps))
+
+
+_SMALL = 9 / 11  # \footnotesize in an 11 pt document
+
+
+def _aux_lines(temps) -> list[str]:
+    """The ``align*`` lines defining the auxiliary names; a long definition is broken (and may name more parts)."""
+    temps = list(temps)
+    out, i = [], 0
+    while i < len(temps):
+        t, e = temps[i]
+        out += layout.lines(latex(t), e, t, temps=temps)
+        i += 1
+    return out
 
 
 def _inline_trivial(temps, reduced):
@@ -338,7 +353,8 @@ def _parameters(doc: _Doc, model, vals) -> None:
                  "gradient of the exact gap $\\varphi_i(w)$ of the two shapes (eq. 6, 11, 34), and the gap is "
                  "proved to be exactly 0 at the configuration.")
     doc.text("\\paragraph{Contacts} frictionless, normals towards the object (eq. 10, 35).\n\n"
-             "\\begin{center}\\small\n\\begin{tabular}{llll}\n\\toprule\ncontact & on & place & normal \\\\\n"
+             "\\begin{center}\\small\n\\begin{tabular}{l" + _RAGGED.format("0.3") + _RAGGED.format("0.22") + "l}\n"
+             "\\toprule\ncontact & on & place & normal \\\\\n"
              "\\midrule\n" + " \\\\\n".join(rows) + " \\\\\n\\bottomrule\n\\end{tabular}\n\\end{center}")
     t = g.hand.transmission
     defs = _definitions(model)
@@ -644,6 +660,143 @@ def _verdict(doc: _Doc, model, M):
     return result
 
 
+def _order2_available(model) -> bool:
+    """Whether ``symclosure certify`` goes on to order 2 for an undetermined grasp of this model (contacts from shapes)."""
+    return bool(model.grasp.pairings) and not model.grasp.contacts
+
+
+def _sign_word(x: int) -> str:
+    return {1: "> 0", 0: "= 0", -1: "< 0"}[x]
+
+
+def _second_order(doc: _Doc, model, configuration, result) -> None:
+    r"""The order-2 section of an undetermined grasp: :math:`\varphi_i(w)`, :math:`\lambda`, Z, the Hessians, Q, R, the verdict.
+
+    The constraint functions are those ``symclosure certify`` uses
+    (:func:`symclosure.order2.from_model.system_from_model`), decided by
+    :func:`symclosure.order2.second_order.certify_second_order` and re-checked by
+    :func:`symclosure.verify.order2.check_second_order_report`.
+    """
+    from symclosure.core.certificate import Undecided, Verdict
+    from symclosure.order2.from_model import system_from_model
+    from symclosure.order2.second_order import certify_second_order
+
+    if result is None or result.verdict is not Verdict.UNDETERMINED:
+        return
+    if not _order2_available(model):
+        doc.text("Order 2 needs the constraint functions $\\varphi_i(w)$, which come from the shapes of the object "
+                 "and the pads; contacts placed by hand (a location and a normal) give only $\\boldsymbol{M}$, so "
+                 "\\texttt{symclosure certify} stops at first order for this model too.")
+        doc.comment("order 2: not available (contacts placed by hand)")
+        return
+    doc.section("Second order (beyond eq. 38)")
+    try:
+        system = system_from_model(model, configuration)
+        second = certify_second_order(system)
+    except InputError as exc:
+        doc.text("Order 2 from this model is not available: " + _text(exc) + ".")
+        doc.comment("order 2: not available (" + str(exc) + ")")
+        return
+    if isinstance(second, Undecided):  # pragma: no cover - first order was decided above
+        doc.text("Order 2: undecided (not a verdict): " + _text(second.reason) + ".")
+        doc.comment("order-2 verdict: undecided")
+        return
+    cert = second.certificate
+    w = sympy.Matrix([[sympy.Symbol(c, real=True)] for c in system.columns])
+    doc.text("First order is undetermined, so \\texttt{symclosure certify} goes on to order 2 "
+             "(docs/higher\\_order.rst) with the constraint functions the model generates: the exact gap of each "
+             "contact between the shapes, and for a unidirectional or locked member the change of its position "
+             "(eq. 4, 24-27). The variables are displacements from the configuration, $w_0 = 0$ (the object "
+             "rotated about the palm origin, then translated; each joint from its value), and the gradients at "
+             "$w_0$ are the rows of $\\boldsymbol{M}$ (eq. 34). The equations tagged O2 go beyond the paper, "
+             "whose \\S{}V studies neighbour configurations instead (not a proof).")
+    doc.eq(f"\\varphi_i(w) \\geq 0,\\quad \\varphi_i(0) = 0,\\quad \\nabla\\varphi_i(0) = \\boldsymbol{{M}}_i,\\qquad "
+           f"w = {latex(w.T)}^T", "O2.1")
+    doc.text("In the order of the rows of $\\boldsymbol{M}$: " + "; ".join(
+        f"$\\varphi_{{{i}}}$ {_text(n)}" for i, n in enumerate(system.names, 1)) + ".")
+    phis, temps = [], []
+    for i, phi in enumerate(system.functions, 1):
+        phis += layout.lines(f"\\varphi_{{{i}}}(w)", phi, temps=temps)
+    doc.align(phis)
+    if temps:
+        doc.label("where")
+        doc.align(_aux_lines(temps))
+    lam = [_num(x) for x in cert.weights]
+    E = list(second.first.equality_rows)
+    doc.text("Weights $\\lambda \\geq 0$ with $\\lambda^T\\boldsymbol{M} = 0$ (eq. 38), supported on the rows "
+             f"$E = \\{{{', '.join(str(i + 1) for i in E)}\\}}$ that vanish on every free motion"
+             + (", unique up to a positive factor:" if cert.weights_unique else
+                " (not unique; the ones below decide):"))
+    doc.eq("\\lambda^T = " + latex(sympy.Matrix([lam])), "38", small=len(lam) > 8)
+    Z = sympy.Matrix([[_num(x) for x in z] for z in cert.basis]).T
+    doc.text("The columns of $\\boldsymbol{Z}$ are a basis of $\\ker\\boldsymbol{M}_E$, which holds every "
+             "first-order free motion:")
+    doc.matrix("\\boldsymbol{Z}", Z, "O2.2", simplify=False)
+    used, zero = [], []
+    for i, li in enumerate(lam):
+        if li == 0:
+            continue
+        H = sympy.Matrix(system.hessian(i))
+        (zero if H.is_zero_matrix else used).append((i, H))
+    linear = ", ".join("$\\varphi_{" + str(i + 1) + "}$" for i, _ in zero)
+    doc.text("The Hessians at $w_0$ of the constraints with $\\lambda_i \\neq 0$"
+             + (f" (those of {linear} vanish: linear in $w$)" if zero else "") + ":")
+    for i, H in used:
+        doc.matrix(f"\\nabla^2\\varphi_{{{i + 1}}}(0)", H, None, simplify=False)
+    Q = sympy.Matrix([[_num(x) for x in row] for row in cert.form])
+    R = sympy.Matrix([[_num(x) for x in row] for row in cert.reduced_form])
+    doc.matrix("\\boldsymbol{Q} = \\sum_i \\lambda_i \\nabla^2\\varphi_i(0)", Q, "O2.3", simplify=False)
+    doc.matrix("\\boldsymbol{R} = \\boldsymbol{Z}^T\\boldsymbol{Q}\\boldsymbol{Z}", R, "O2.4", simplify=False)
+    minors = ",\\quad ".join(f"D_{{{k}}} = {latex(_num(m))} {_sign_word(sg)}"
+                             for k, (m, sg) in enumerate(zip(cert.minors, cert.minor_signs), 1))
+    p, z0, m = cert.inertia
+    doc.text("Its leading principal minors, each sign proved exactly, and its inertia "
+             f"({p} positive, {z0} zero, {m} negative squares):")
+    doc.eq(minors, "O2.5")
+    verdict = second.verdict
+    doc.comment(f"order-2 verdict: {verdict.value}")
+    if verdict is Verdict.FORM_CLOSED:
+        doc.text(f"\\textbf{{form-closed}} at order 2: $\\boldsymbol{{R}}$ is negative definite (Sylvester: "
+                 f"$(-1)^k D_k > 0$), so every nonzero free motion $v$ has $v^T\\boldsymbol{{Q}}v < 0$ with the "
+                 f"multipliers $\\lambda$, and $w_0$ is an isolated point of $\\{{w : \\varphi(w) \\geq 0\\}}$: no "
+                 f"motion of the grasp respects every constraint.")
+    elif verdict is Verdict.NOT_FORM_CLOSED and cert.escape is not None:
+        esc = cert.escape
+        v = sympy.Matrix([_num(x) for x in esc.direction])
+        a = sympy.Matrix([_num(x) for x in esc.acceleration])
+        t = sympy.Symbol("t", real=True)
+        path = f"w(t) = t\\,{latex(v.T)}^T" + ("" if esc.straight else f" + \\frac{{t^2}}{{2}}\\,{latex(a.T)}^T")
+        doc.text("\\textbf{not-form-closed} at order 2: along the path below, $t \\geq 0$, every $\\varphi_i(w(t))$ "
+                 "has a positive first nonzero Taylor coefficient or vanishes identically (proved by exact "
+                 "cancellation), so it stays $\\geq 0$ for small $t > 0$: the grasp moves.")
+        doc.eq(path + ",\\quad t \\geq 0", "O2.6")
+        leads = []
+        for i, (k, c) in enumerate(esc.leading, 1):
+            if k is None:
+                leads.append(f"\\varphi_{{{i}}}(w(t)) &\\equiv 0")
+            else:
+                term = latex(_num(c) * t ** k)
+                leads.append(f"\\varphi_{{{i}}}(w(t)) &= {term} + O(t^{{{k + 1}}})")
+        doc.align(leads)
+    else:
+        doc.text(f"\\textbf{{{verdict.value}}} at order 2: " + _text(second.reason) + ".")
+    _second_order_check(doc, second, system)
+
+
+def _second_order_check(doc: _Doc, second, system) -> None:
+    """Say whether the independent verifier re-derives the order-2 certificate from the functions."""
+    from symclosure.verify.order2 import check_second_order_report
+
+    check = check_second_order_report(second.to_json(), system.to_json())
+    if check.ok:
+        doc.text("The independent verifier (\\texttt{symclosure.verify.order2}) re-derives the Hessians, "
+                 "$\\boldsymbol{R}$, its minors and their signs from the functions and accepts this certificate.")
+    else:
+        doc.text("The independent verifier did not accept this certificate: "
+                 + _text("; ".join(map(str, check.problems))[:400]) + ".")
+    doc.comment(f"order 2 re-checked by the verifier: {'accepted' if check.ok else 'refused'}")
+
+
 def _definitions_at(model, vals) -> dict:
     """The model's ``[definitions]`` evaluated at the configuration (name -> exact value)."""
     at: dict = {}
@@ -665,9 +818,13 @@ def _plain(vals: dict) -> dict:
 # --------------------------------------------------------------------------- assembling
 
 
+#: A table column of this fraction of the text width, set ragged right (long pads and features wrap).
+_RAGGED = ">{{\\raggedright\\arraybackslash}}p{{{}\\textwidth}}"
+
 _PREAMBLE = r"""\documentclass[11pt]{article}
 \usepackage[a4paper,margin=2cm]{geometry}
-\usepackage{amsmath,amssymb,amsthm,booktabs}
+\usepackage{amsmath,amssymb,amsthm,array,booktabs}
+\sloppy
 \setcounter{MaxMatrixCols}{20}
 \allowdisplaybreaks
 \newtheorem*{remark}{Remark}
@@ -735,6 +892,7 @@ def derivation_document(model, configuration=None, fragment: bool = False) -> st
     _contacts(doc, model, vals)
     _constraint_matrix(doc, model, M)
     result = _verdict(doc, model, M)
+    _second_order(doc, model, configuration, result)
     forms, found = comparisons.compare(model, M, vals, result, lambda: _definitions_at(model, vals))
     remarks += found
     notes = list(model.matrix.notes)

@@ -16,6 +16,7 @@ from symclosure.errors import InputError
 from symclosure.latex import SymclosureLatexPrinter, derivation_document, latex, velocity, write_derivation
 from symclosure.model import fourbar, tendon
 from symclosure.model.modelfile import load
+from tests.latex.test_order2_section import overfull
 
 DERIVATIONS = Path(__file__).resolve().parents[2] / "derivations"
 #: Fig. 3d with its contacts placed by hand (the model before contacts came from geometry): the cable's
@@ -48,7 +49,7 @@ def pdflatex(tmp_path: Path, name: str, text: str, extra: dict | None = None) ->
     for fname, body in (extra or {}).items():
         (tmp_path / fname).write_text(body, encoding="utf-8")
     done = subprocess.run([exe, "-halt-on-error", "-interaction=nonstopmode", "-no-shell-escape", f"{name}.tex"],
-                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
     return done
 
 
@@ -111,6 +112,8 @@ def test_checked_in_derivation_compiles(tmp_path, name):
     done = pdflatex(tmp_path, name, text)
     assert done.returncode == 0, f"pdflatex failed on derivations/{name}.tex:\n{_errors(done)}"
     assert (tmp_path / f"{name}.pdf").stat().st_size > 0
+    wide = overfull((tmp_path / f"{name}.log").read_text(encoding="utf-8", errors="replace"))
+    assert wide == [], f"derivations/{name}.tex has lines wider than the text block: {wide}"
 
 
 @pytest.mark.parametrize("name", FAST)
