@@ -452,7 +452,7 @@ def test_command_reads_a_json_catalogue(capsys, tmp_path):
 def test_command_bad_input(tmp_path):
     parser = argparse.ArgumentParser()
     audit_cli.add_arguments(parser)
-    with pytest.raises(InputError, match="--d: expected an object dimension >= 1"):
+    with pytest.raises(InputError, match="--d 0: expected an object dimension 1 to 6"):
         audit_command(parser.parse_args([str(TABLE_I), "--d", "0"]))
     with pytest.raises(InputError, match="missing.toml: no such file; expected a TOML or JSON catalogue"):
         audit_command(parser.parse_args([str(tmp_path / "missing.toml")]))

@@ -255,7 +255,8 @@ def test_an_honest_algebraic_report_passes():
     (("primal", "weights", 0), "cos(1)", "not an algebraic number"),
     (("primal", "weights", 0), "exp(1)", "unknown name"),
     (("primal", "weights", 0), "sqrt(-3)", "not evidently real"),
-    (("primal", "weights", 0), "2**(1/1000)", "not an algebraic number of degree at most"),
+    (("primal", "weights", 0), "2**(1/1000)", "takes a root of index 1000"),
+    (("primal", "weights", 0), "2**(1/200)*3**(1/199)", "not an algebraic number of degree at most"),
     (("field",), "complex", "expected 'rational'"),
 ])
 def test_forged_algebraic_reports_fail(path, value, says):
