@@ -145,14 +145,14 @@ def geometry() -> None:
           f"(target < 1 s) -> {result.verdict}")
     for name in ("fig3d.toml", "fig2b_geometry.toml", "fig2c_geometry.toml", "fig4_disc.toml"):
         model = load(ROOT / "derivations" / name)
-        model.matrix  # noqa: B018 - the first derivation, not timed below
-        t = time.perf_counter()
+        model.matrix  # noqa: B018 - loaded and its contact functions built, not timed below
+        t = time.process_time()
         system = system_from_model(model)
-        built = time.perf_counter() - t
+        built = time.process_time() - t
         second = certify_second_order(system)
-        total = time.perf_counter() - t
+        total = time.process_time() - t
         g = len(system.columns)
-        print(f"order 2 from the model {name} (g = {g}): functions {built:.2f} s, total {total:.2f} s "
+        print(f"order 2 from the model {name} (g = {g}): functions {built:.2f} s, total {total:.2f} s CPU "
               f"(target < 2 s for g <= 15) -> {getattr(second, 'verdict', 'undecided')}")
 
 
