@@ -110,7 +110,11 @@ def _phases(name: str, n: int) -> dict:
               "certify (with its independent check)", "margin (with its independent check)",
               "of which the margin's independent check")
     timed(point, "_setup", labels[0])
-    timed(evaluate, "_exact_simplify", labels[1])
+    timed(evaluate, "_exact_simplify", labels[1])  # M compiled (hand-placed contacts)
+    import symclosure.model.hand as hand
+
+    if hasattr(hand, "_entry"):  # M from the gap functions (contacts by shapes): its entries tidied here
+        timed(hand, "_entry", labels[1])
     timed(dispatch, "certify", labels[2])
     timed(point, "_margin", labels[3])
     timed(vmargin, "check_margin", labels[4])

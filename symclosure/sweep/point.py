@@ -24,6 +24,7 @@ import hashlib
 import json
 import re
 from dataclasses import dataclass, field
+from fractions import Fraction
 
 from symclosure.errors import InputError, LimitError, SymclosureError
 from symclosure.sweep.grid import Grid
@@ -132,8 +133,13 @@ def _setup(spec: SweepSpec, i: int, report: dict) -> tuple:
     gm = model.matrix
     conf = model.configuration_with(assignments)
     # Rational M as rows of Fractions (certify reads them without a sympy round trip); else the exact sympy
-    # Matrix. rational_at has checked the loops and the contacts, which do not depend on M being rational.
-    M = gm.rational_at(conf)
+    # Matrix. Where M comes from the gap functions (gm.direct), GraspMatrix.at is the one route.
+    if getattr(gm, "direct", False):
+        M = gm.at(conf)
+        if all(x.is_Rational for x in M):
+            M = tuple(tuple(Fraction(int(x.p), int(x.q)) for x in M.row(i)) for i in range(M.rows))
+        return model, assignments, gm, M
+    M = gm.rational_at(conf)  # it has checked the loops and the contacts, which do not depend on M being rational
     return model, assignments, gm, (M if M is not None else gm.evaluator.exact(gm.values(conf)))
 
 
