@@ -45,7 +45,7 @@ _DEG = re.compile(r"^(.*?)\s*deg\s*$")
 
 
 def _bound(text: str, where: str) -> Fraction:
-    from symclosure.exact.parse import parse_real
+    from symclosure.exact.parse import clip as parse_clip, parse_real
 
     text = text.strip()
     if not text:
@@ -54,6 +54,11 @@ def _bound(text: str, where: str) -> Fraction:
     if not isinstance(x, Fraction):
         raise InputError(f"{where}: bound {text!r} is not rational; grid points are exact rationals "
                          f"(e.g. 1/3, 0.25, 1e-3)")
+    try:  # the table also carries each coordinate as a float (NAME_float), for pictures
+        float(x)
+    except OverflowError:
+        raise InputError(f"{where}: bound {parse_clip(text)} is beyond the range of a float (about 1.8e308), "
+                         f"which the table's NAME_float columns need") from None
     return x
 
 
