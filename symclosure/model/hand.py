@@ -611,7 +611,13 @@ def _refuse_bare_angle(value, where: str) -> None:
         text = str(value)
     elif isinstance(value, sympy.Rational):
         text = str(value)
-    if text is None or sympy.Rational(sympy.nsimplify(text) if "." in text else text) == 0:
+    if text is None:
+        return
+    try:
+        zero = sympy.Rational(sympy.nsimplify(text) if "." in text else text) == 0
+    except (ZeroDivisionError, ValueError, TypeError, sympy.SympifyError):
+        return  # not a number at all ("1/0"): the value's own reader names what is wrong
+    if zero:
         return
     raise InputError(f"{where} = {text}: an angle needs a unit; write \"{text} deg\" or \"{text} rad\" "
                      f"(or an expression in pi such as \"pi/6\", or \"tan_half:1/3\")")

@@ -223,3 +223,11 @@ def test_zero_and_units_are_accepted():
     m = load(DER / "fig4.toml")
     for v in ("90 deg", "pi/2", "pi/2 rad"):
         assert m.matrix.at(m.configuration_with({"theta_1_1": v})) == m.matrix.at(m.configuration)
+
+
+def test_a_bare_angle_that_is_not_a_number_is_named_not_a_crash():
+    # adversarial finding (issue 11): "1/0" reached Fraction(1, 0) in the bare-angle check (exit 70)
+    r = subprocess.run([sys.executable, "-m", "symclosure.cli", "certify", str(DER / "fig4.toml"), "--at", "theta_1_1=1/0"],
+                       capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=300)
+    assert r.returncode == 2
+    assert "theta_1_1: '1/0' divides by zero" in r.stderr and r.stderr.count("\n") == 1
