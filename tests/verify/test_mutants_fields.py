@@ -270,3 +270,12 @@ def test_a_long_rational_is_compared_by_value_up_to_the_entry_limit(monkeypatch)
 def test_a_model_block_that_is_not_an_object():
     for model in (["gripper"], "gripper", None):
         assert check_model(model) == "model must be an object with name, sha256 and configuration"
+
+
+def test_both_sides_of_a_difference_are_cut_at_40_characters_and_spaced_rationals_compared_by_value():
+    # x_same_matrix__mutmut_21, 22, 26, 27 (echo's default 60, or 41); x__rational__mutmut_9
+    a, b = "7" * 39, "8" * 39  # 41 characters with the quotes: one too many
+    assert same_matrix([[a]], [[b]]) == (
+        f"entry [0][0] differs: {repr(a)[:40]}... (41 characters) against {repr(b)[:40]}... (41 characters)")
+    assert same_matrix([["7" * 38]], [["8" * 38]]) == f"entry [0][0] differs: {repr('7' * 38)} against {repr('8' * 38)}"
+    assert same_matrix([["1 / 2"]], [["2/4"]]) is None and same_matrix([["- 1/ 2"]], [["-2/4"]]) is None
