@@ -552,20 +552,30 @@ def system_from_text(variables, constraints, at, names=(), *, name: str = "", so
     unique_names(names or (), f"{pre}constraint", "constraint", field=".name")
     syms = {v: _symbol(v) for v in variables}
     defs: dict[sympy.Symbol, sympy.Expr] = {}
+    sizes: dict[sympy.Symbol, int] = {}  # a definition's nodes with the earlier definitions substituted
+
+    def bounded(e, what):  # the tree that substituting makes, counted first (each definition once)
+        n = sum(sizes.get(x, 1) for x in sympy.preorder_traversal(e))
+        if n > limits.MAX_SUBSTITUTED_NODES:
+            raise LimitError(f"{what}: with its definitions substituted it has more than "
+                             f"symclosure.limits.MAX_SUBSTITUTED_NODES = {limits.MAX_SUBSTITUTED_NODES:,} "
+                             f"expression nodes (definitions used again and again)")
+        return n
+
     names_in_scope = dict(syms)
     for dname, text in definitions or ():
         if not isinstance(dname, str) or not dname.isidentifier() or dname in names_in_scope:
             raise InputError(f"{pre}definitions.{dname}: expected a new name (not a variable or an earlier definition)")
         e = _expression(text, f"{pre}definitions.{dname}", names_in_scope)
         s = sympy.Symbol(dname, real=True)
+        sizes[s] = bounded(e, f"{pre}definitions.{dname}")
         defs[s] = e.xreplace(defs)
         names_in_scope[dname] = s
     exprs = []
     for i, text in enumerate(constraints):
         e = _expression(text, f"{pre}constraint[{i}].phi", names_in_scope)
-        for _ in range(len(defs) + 1):  # definitions may refer to earlier ones
-            e = e.xreplace(defs)
-        exprs.append(e)
+        bounded(e, f"{pre}constraint[{i}].phi")
+        exprs.append(e.xreplace(defs))  # each definition holds the earlier ones already
     if len(at) != len(variables):
         raise ShapeError(f"{pre}at: {len(at)} values for {len(variables)} variables")
     w0 = tuple(exact_value(x, f"{pre}at.{v}") for v, x in zip(variables, at))

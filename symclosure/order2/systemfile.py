@@ -7,10 +7,9 @@ fingers (built by :mod:`symclosure.order2.curvature`).
 from __future__ import annotations
 
 import decimal
-import tomllib
 
 from symclosure.errors import InputError
-from symclosure.files import read_text
+from symclosure.files import parse_toml, read_text
 from symclosure.order2.constraints import ConstraintSystem, check_table, system_from_text, unique_names
 from symclosure.order2.curvature import planar_body_from_table
 
@@ -47,10 +46,7 @@ def loads_system(text: str, path: str = "<string>") -> ConstraintSystem:
       ...
     symclosure.errors.InputError: f.toml: at: missing value for x
     """
-    try:
-        data = tomllib.loads(text, parse_float=decimal.Decimal)
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: not valid TOML ({exc})") from None
+    data = parse_toml(text, path, parse_float=decimal.Decimal)  # not TOML, too deep, a 5,000-digit integer: one line
     check_table(data, path, _TOP)
     heuristic = check_table(data.get("heuristic", {}), f"{path}: heuristic", {"step"})
     step = heuristic.get("step")

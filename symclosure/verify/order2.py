@@ -65,14 +65,14 @@ import sympy
 from flint import arb, arb_mat
 from sympy.polys.polyerrors import PolynomialError
 
-from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, parse
+from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, MAX_DIGITS, parse
 from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
 from symclosure.verify.irrational import (LIMIT_BITS, MAX_BALL_WORK, _at, _ball, _hb, _nodes, _NotAlgebraic, _Oracle,
                                           _pivots, _zero_bits)
 
 __all__ = ["MAX_ELIMINATION_NODES", "MAX_EXACT_MINOR", "MAX_EXPANSION_TERMS", "MAX_INTERVAL_NODES", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES",
-           "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck",
+           "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_SUBSTITUTED_NODES", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck",
            "check_second_order_report", "system_functions"]
 
 
@@ -111,6 +111,11 @@ MAX_ORDER2_CONSTRAINTS = 64
 MAX_INTERVAL_NODES = 2_000
 #: Most characters of a free-text field (``reason``, ``notes``, ``system.name``).
 MAX_TEXT_CHARS = 100_000
+#: Most expression nodes of a constraint or definition of a system file with its ``[definitions]``
+#: substituted (counted before substituting, each definition once): a chain ``d_k = d_{k-1}**2 + d_{k-1}``
+#: doubles at each step, and 20 such lines of 1 kB made the substitution run for minutes. A report's
+#: ``phi`` has at most ``expressions.MAX_EXPRESSION_CHARS`` = 20,000 characters.
+MAX_SUBSTITUTED_NODES = 40_000
 #: Most expression nodes that the exact elimination (``_rank``, the fallback of the rank bounds by minors)
 #: expands, summed over its row operations: beyond it a rank is refused (a 6 x 6 basis of entries
 #: a + b sqrt(p) took sympy 10 s to eliminate, a 10 x 10 one 66 s; this limit stops them within about 1 s).
@@ -766,6 +771,43 @@ def _equal(a, b, what: str) -> bool:
         return False
 
 
+def _small_at(e, at: dict, what: str) -> None:
+    """Refuse e when evaluating it at w0 could make an exact number of more than MAX_DIGITS digits.
+
+    A bound on the bits of every number made, from the tree (each node once): a rational its numerator's and
+    denominator's, a variable its value's; a sum the largest term's + log2(terms); a product the sum; a power
+    |p| times its base's (p/q the exponent). ((x + 1)**2 + 1)**2 ... squared 26 times is about 40 million bits
+    at x = 0 (a 0.3 kB report ran for minutes); it is refused before anything evaluates it.
+    """
+    cap = MAX_DIGITS * math.log2(10)
+    memo: dict = {}
+
+    def bits(x) -> float:
+        if x in memo:
+            return memo[x]
+        if x.is_Rational:
+            out = float(int(x.p).bit_length() + int(x.q).bit_length())
+        elif x.is_Symbol:
+            out = bits(at[x]) if x in at else 1.0
+        elif not x.args:  # pi, E
+            out = 2.0
+        elif x.is_Add:
+            out = max(bits(a) for a in x.args) + math.log2(len(x.args))
+        elif x.is_Mul:
+            out = sum(bits(a) for a in x.args)
+        elif x.is_Pow and x.exp.is_Rational:
+            out = abs(int(x.exp.p)) * bits(x.base) + 1
+        else:  # exp, log, trigonometric functions and their inverses, a power by an expression: their arguments
+            out = sum(bits(a) for a in x.args) + 1
+        if out > cap:
+            raise _Fail(f"{what}: evaluated at w0 it could make a number of more than the verifier's limit "
+                        f"MAX_DIGITS = {MAX_DIGITS:,} digits (about {min(out, 1e18):.3g} bits)")
+        memo[x] = out
+        return out
+
+    bits(e)
+
+
 def _index(obj, n: int, what: str) -> int:
     if type(obj) is not int or not 0 <= obj < n:
         raise _Fail(f"{what} must be a row index below {n}")
@@ -829,6 +871,7 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
     at = dict(zip(X, w0))
     n = len(phis)
     for name, phi in zip(rows, phis):
+        _small_at(phi, at, f"phi {name}")
         _defined(phi, at, f"phi {name}")
     checked.append("every constraint function is analytic at w0 (denominators, roots and logs proved nonzero "
                    "or positive there)")
@@ -842,10 +885,15 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
         if not _zero(phi.xreplace(at), f"phi {name} at w0"):
             raise _Fail(f"constraint {name} is not active at w0 (phi(w0) = {_show((phi.xreplace(at)))})")
     checked.append(f"every constraint is active at w0 ({n} constraints, g = {g})")
-    grads = [[sympy.diff(phi, x) for x in X] for phi in phis]
-    M = [[_expand(d.xreplace(at)) for d in row] for row in grads]
+    # symbolic derivatives, except where they would swell (d/dx of a product of k factors has k terms: a
+    # 0.6 kB report ran for minutes): there the gradient and Hessian at w0 are the Taylor coefficients (jets)
+    jets = {i: _jets(phi, X, w0, rows[i]) for i, phi in enumerate(phis) if _swells(phi)}
+    grads = [None if i in jets else [sympy.diff(phi, x) for x in X] for i, phi in enumerate(phis)]
+    M = [jets[i][0] if i in jets else [_expand(d.xreplace(at)) for d in grads[i]] for i in range(n)]
 
     def hessian(i):  # only for the rows of the support S, when the form is needed
+        if i in jets:
+            return jets[i][1]
         return sympy.Matrix(g, g, lambda a, b: sympy.diff(grads[i][a], X[b]).xreplace(at)
                             if X[b] in grads[i][a].free_symbols else sympy.Integer(0))
     if "matrix" in report:
@@ -988,6 +1036,43 @@ def _check(report: dict, first_order: bool, checked: list, given=None):
         _first(M, fo, checked)
     checked.append("undetermined at order 2: C != {0} by the first-order motion (eq. 38), and the reduced form is "
                    "not negative definite (a claim of no proof)")
+
+
+#: Above this estimate of a derivative's nodes (nodes of phi x the most non-constant factors of one product),
+#: the gradient and Hessian at w0 come from truncated Taylor series (:func:`_jets`), not sympy.diff.
+_SYMBOLIC_DIFF_NODES = 2_000
+
+
+def _swells(phi) -> bool:
+    """Whether sympy.diff of phi, then of its gradient, would make a large tree (the product rule's k terms)."""
+    nodes, k = 0, 1
+    for e in sympy.preorder_traversal(phi):
+        nodes += 1
+        if e.is_Mul:
+            k = max(k, sum(1 for a in e.args if a.free_symbols))
+    return nodes * k * k > _SYMBOLIC_DIFF_NODES
+
+
+def _jets(phi, X, w0, name):
+    """Gradient and Hessian of phi at w0: c_1 = grad . s and c_2 = s^T H s / 2, the Taylor coefficients of
+    phi(w0 + t s) in t with s symbolic (:func:`_series`: truncated series, no derivative is taken)."""
+    g = len(X)
+    s = [sympy.Dummy(f"s{j}") for j in range(g)]
+    c = _series(phi, {x: [v, d] for x, v, d in zip(X, w0, s)}, 2, f"the gradient and Hessian of {name}")
+    grad = [sympy.Integer(0)] * g
+    for monomial, coeff in sympy.Poly(c[1], *s).terms():
+        if coeff != 0:  # the zero polynomial has one term, (0, ..., 0) with coefficient 0
+            grad[monomial.index(1)] = _expand(coeff)
+    H = sympy.zeros(g, g)
+    for monomial, coeff in sympy.Poly(c[2], *s).terms():
+        if coeff == 0:
+            continue
+        a, b = [j for j, e in enumerate(monomial) for _ in range(e)]  # c_2 is a quadratic form in s
+        if a == b:
+            H[a, a] = 2 * coeff
+        else:
+            H[a, b] = H[b, a] = coeff
+    return grad, H
 
 
 def _unique(claim, fo, M, n, S, checked):
@@ -1306,22 +1391,31 @@ def system_functions(system, at=None) -> dict:
     """
     where = system.where
     syms = {v: sympy.Symbol(v, real=True) for v in system.variables}
+    sizes = {}  # a definition's symbol -> the nodes of its expression with the definitions substituted
+
+    def substituted(e, what):  # e with the definitions in it, bounded before sympy builds (and walks) the tree
+        n = sum(sizes.get(x, 1) for x in sympy.preorder_traversal(e))
+        if n > MAX_SUBSTITUTED_NODES:
+            raise _Fail(f"{what}: with its definitions substituted it has more than MAX_SUBSTITUTED_NODES = "
+                        f"{MAX_SUBSTITUTED_NODES:,} expression nodes (definitions used again and again)")
+        return e.xreplace(defs), n
+
     try:
         scope = dict(syms)
         defs = {}
         for name, text in system.definitions:
             if name in _FUNCS:
                 raise _Fail(f"{where}: definitions.{name}: a reserved name")
-            e = _parse(text, scope, f"{where}: definitions.{name}").xreplace(defs)
+            e, n = substituted(_parse(text, scope, f"{where}: definitions.{name}"), f"{where}: definitions.{name}")
             s = sympy.Symbol(name, real=True)
-            defs[s] = e
+            defs[s], sizes[s] = e, n
             scope[name] = s
         texts = system.at if at is None else at
         w0 = [_number(x, f"{where}: at.{v}") for v, x in zip(system.variables, texts)]
         point = dict(zip(syms.values(), w0))
         out = []
         for name, text, rel in zip(system.names, system.phis, system.relative):
-            e = _parse(text, scope, f"{where}: constraint {name}").xreplace(defs)
+            e, _ = substituted(_parse(text, scope, f"{where}: constraint {name}"), f"{where}: constraint {name}")
             if e.free_symbols - set(syms.values()):
                 raise _Fail(f"{where}: constraint {name}: unknown names")
             if rel:
