@@ -20,6 +20,7 @@ from __future__ import annotations
 import copy
 import json
 import os
+import re
 from fractions import Fraction
 from pathlib import Path
 
@@ -130,30 +131,103 @@ def _rank(rows):
     return r
 
 
-def _valid_rational(M, report) -> bool:
-    """Whether the report is a proof of its verdict, recomputed with fractions (eq. 36-38)."""
-    M = [[_q(x) for x in row] for row in M]
+# -- the full first-order contract, recomputed with fractions (DESIGN.md; verify/rational.py) ---------------
+_EXACT = re.compile(r"\s*[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d{1,4})?\s*")
+
+
+class _Invalid(Exception):
+    """The report is not a proof (the recomputation's own refusal)."""
+
+
+def _exact(x) -> Fraction:
+    """An exact rational from an int or a string "a", "a/b", "1.5e3" (never a float, a bool or 0/0)."""
+    if isinstance(x, int) and not isinstance(x, bool):
+        return Fraction(x)
+    if not isinstance(x, str) or len(x) > 20_000:
+        raise _Invalid(f"{x!r} is not an exact number")
+    parts = x.split("/")
+    if len(parts) > 2 or not all(_EXACT.fullmatch(p) for p in parts):
+        raise _Invalid(f"{x!r} is not an exact number")
+    num = Fraction(parts[0].strip())
+    den = Fraction(parts[1].strip()) if len(parts) == 2 else Fraction(1)
+    if den == 0:
+        raise _Invalid(f"{x!r} divides by zero")
+    return num / den
+
+
+def _vec(v, length) -> list:
+    if not isinstance(v, list) or len(v) != length:
+        raise _Invalid(f"{v!r} is not a vector of {length} numbers")
+    return [_exact(x) for x in v]
+
+
+def _indices(v, n) -> list:
+    if not isinstance(v, list) or not all(type(i) is int and 0 <= i < n for i in v) or len(set(v)) != len(v):
+        raise _Invalid(f"{v!r} is not a list of distinct row indices")
+    return v
+
+
+def _contract(M, report) -> None:
+    """Raise _Invalid unless ``report`` proves its verdict for M (eq. 36-38), every claim recomputed:
+
+    not-form-closed: M w > 0 and no equality rows; form-closed: weights > 0, weights^T M = 0, every row an
+    equality row, basis_rows g distinct rows of rank g (so rank M = g, C = {0}); undetermined: weights >= 0 and
+    nonzero with weights^T M = 0, equality rows = the support of the weights, a motion w != 0 with M w >= 0 that
+    is strict off the equality rows, and a free cone (when given) whose lineality is a basis of ker M
+    (in ker M, independent, g - rank M of them) and whose rays are nonzero vectors of C.
+    """
+    M = [[_exact(x) for x in row] for row in M]
     n, g = len(M), len(M[0])
-    cert = report["certificate"]
-    verdict = report["verdict"]
+    if not isinstance(report, dict) or not isinstance(report.get("certificate"), dict):
+        raise _Invalid("no certificate")
+    for key, size in (("g", g), ("constraints", n)):
+        if key in report and not (type(report[key]) is int and report[key] == size):
+            raise _Invalid(f"{key} is not {size}")
+    cert, verdict = report["certificate"], report.get("verdict")
+    eq = set(_indices(report.get("equality_rows"), n))
     Mv = lambda v: [sum(a * b for a, b in zip(row, v)) for row in M]  # noqa: E731
     lTM = lambda lam: [sum(lam[i] * M[i][j] for i in range(n)) for j in range(g)]  # noqa: E731
     if verdict == "not-form-closed":
-        return all(x > 0 for x in Mv([_q(x) for x in cert["motion"]]))
-    lam = [_q(x) for x in cert["weights"]]
-    if any(x != 0 for x in lTM(lam)):
-        return False
+        if not all(x > 0 for x in Mv(_vec(cert.get("motion"), g))) or eq:
+            raise _Invalid("M w is not > 0, or equality rows are claimed")
+        return
+    if verdict not in ("form-closed", "undetermined"):
+        raise _Invalid(f"verdict {verdict!r}")
+    lam = _vec(cert.get("weights"), n)
+    if any(x != 0 for x in lTM(lam)) or any(x < 0 for x in lam) or all(x == 0 for x in lam):
+        raise _Invalid("weights^T M != 0, or weights not >= 0 and nonzero")
     if verdict == "form-closed":
-        return all(x > 0 for x in lam) and _rank(M) == g
-    w = [_q(x) for x in cert["motion"]]
-    if not (all(x >= 0 for x in lam) and any(x > 0 for x in lam) and any(x != 0 for x in w)
-            and all(x >= 0 for x in Mv(w))):
+        basis = _indices(cert.get("basis_rows"), n)
+        if not all(x > 0 for x in lam) or eq != set(range(n)) or len(basis) != g or \
+                _rank([M[i] for i in basis]) != g:
+            raise _Invalid("weights not > 0, equality rows not all rows, or basis rows not of rank g")
+        return
+    w = _vec(cert.get("motion"), g)
+    Mw = Mv(w)
+    if all(x == 0 for x in w) or any(x < 0 for x in Mw):
+        raise _Invalid("motion zero or M w not >= 0")
+    if eq != {i for i, x in enumerate(lam) if x > 0} or any(Mw[i] <= 0 for i in range(n) if i not in eq):
+        raise _Invalid("equality rows are not the support of the weights, or w not strict off them")
+    cone = report.get("free_cone")
+    if cone is None:
+        return
+    if not isinstance(cone, dict):
+        raise _Invalid("free_cone is not an object")
+    lin = [_vec(v, g) for v in (cone.get("lineality") or [])]
+    rays = [_vec(v, g) for v in (cone.get("rays") or [])]
+    if any(any(x != 0 for x in Mv(v)) for v in lin) or _rank(lin) != len(lin) or len(lin) != g - _rank(M):
+        raise _Invalid("the lineality is not a basis of ker M")
+    if any(all(x == 0 for x in r) or any(x < 0 for x in Mv(r)) for r in rays):
+        raise _Invalid("a ray is not a nonzero vector of C")
+
+
+def _valid_rational(M, report) -> bool:
+    """Whether the report is a proof of its verdict for M (:func:`_contract`)."""
+    try:
+        _contract(M, report)
+    except (_Invalid, ValueError, ZeroDivisionError, TypeError, AttributeError, IndexError):
         return False
-    cone = report.get("free_cone") or {}
-    for v in cone.get("lineality") or []:
-        if any(x != 0 for x in Mv([_q(x) for x in v])):
-            return False
-    return all(all(x >= 0 for x in Mv([_q(x) for x in v])) for v in cone.get("rays") or [])
+    return True
 
 
 def _num(x):
@@ -200,6 +274,227 @@ def test_tampered_rational_reports(name):
             assert _valid_rational(M, mutant), mutant
 
     run()
+
+
+# -- coordinated mutations: several fields (and M itself) changed together -------------------------------
+def _s(x: Fraction) -> str:
+    return str(x)
+
+
+def _inverse(T):
+    """T^-1 by Gauss-Jordan over the rationals, or None when T is singular."""
+    k = len(T)
+    A = [list(r) + [Fraction(int(i == j)) for j in range(k)] for i, r in enumerate(T)]
+    for c in range(k):
+        p = next((i for i in range(c, k) if A[i][c] != 0), None)
+        if p is None:
+            return None
+        A[c], A[p] = A[p], A[c]
+        A[c] = [x / A[c][c] for x in A[c]]
+        for i in range(k):
+            if i != c and A[i][c] != 0:
+                A[i] = [a - A[i][c] * b for a, b in zip(A[i], A[c])]
+    return [r[k:] for r in A]
+
+
+def _kernel(M):
+    """A basis of ker M (sympy, exact)."""
+    import sympy
+
+    return [[Fraction(str(x)) for x in v] for v in sympy.Matrix([[sympy.Rational(str(x)) for x in r] for r in M])
+            .nullspace()]
+
+
+def _map_vectors(report, f):
+    """Apply f to the motion, the lineality and the rays (not null entries)."""
+    cert = report["certificate"]
+    if cert.get("motion") is not None:
+        cert["motion"] = f(cert["motion"])
+    cone = report.get("free_cone")
+    if cone:
+        cone["lineality"] = [f(v) for v in cone.get("lineality") or []]
+        cone["rays"] = [f(v) for v in cone.get("rays") or []]
+
+
+def _add_column(M, report, c, complete):
+    """M' = [M | M c]: rank unchanged, ker M' one larger. Vectors get a 0; with ``complete`` the lineality also
+    gets the new kernel vector (c, -1), and a form-closed report a g+1'th basis row (it cannot be nonsingular)."""
+    Q = [[_exact(x) for x in r] for r in M]
+    M2 = [[*r, _s(sum(a * b for a, b in zip(row, c)))] for r, row in zip(M, Q)]
+    rep = copy.deepcopy(report)
+    _map_vectors(rep, lambda v: [*v, "0"])
+    rep["g"] = len(M2[0])
+    if "columns" in rep:
+        rep["columns"] = [*rep["columns"], "extra"]
+    if complete and rep.get("free_cone"):
+        rep["free_cone"]["lineality"].append([*map(_s, c), "-1"])
+    basis = rep["certificate"].get("basis_rows")
+    if complete and isinstance(basis, list):
+        rep["certificate"]["basis_rows"] = [*basis, *[i for i in range(len(M)) if i not in basis][:1]]
+    return M2, rep
+
+
+def _transform(M, report, T, carry):
+    """M' = M T (column operations): weights^T M' = 0 still; with ``carry`` (and T invertible) the motion,
+    lineality and rays become T^-1 v, so M' T^-1 v = M v and a valid report stays valid."""
+    Q = [[_exact(x) for x in r] for r in M]
+    g = len(Q[0])
+    M2 = [[_s(sum(row[k] * T[k][j] for k in range(g))) for j in range(g)] for row in Q]
+    rep = copy.deepcopy(report)
+    Ti = _inverse(T)
+    if carry and Ti is not None:
+        _map_vectors(rep, lambda v: [_s(sum(Ti[i][k] * _exact(v[k]) for k in range(g))) for i in range(g)])
+    return M2, rep
+
+
+def _scale_row(M, report, i, c, carry):
+    """Row i of M times c; with ``carry`` weight i divided by c (a valid proof for c > 0)."""
+    M2 = [list(r) for r in M]
+    M2[i] = [_s(c * _exact(x)) for x in M2[i]]
+    rep = copy.deepcopy(report)
+    lam = rep["certificate"].get("weights")
+    if carry and lam is not None and c != 0:
+        lam[i] = _s(_exact(lam[i]) / c)
+    return M2, rep
+
+
+def _resolve(M, report, i, j, delta):
+    """M[i][j] + delta, and the certificate re-solved for it (sympy): weights from the left kernel, motion and
+    lineality from the kernel, equality rows from the weights; the verdict kept. Valid or not, as it happens."""
+    M2 = [list(r) for r in M]
+    M2[i][j] = _s(_exact(M2[i][j]) + delta)
+    rep = copy.deepcopy(report)
+    Q = [[_exact(x) for x in r] for r in M2]
+    left = _kernel([list(col) for col in zip(*Q)])
+    ker = _kernel(Q)
+    cert = rep["certificate"]
+    if left and cert.get("weights") is not None:
+        lam = left[0] if sum(left[0]) >= 0 else [-x for x in left[0]]
+        cert["weights"] = [_s(x) for x in lam]
+        if rep.get("verdict") == "undetermined":
+            rep["equality_rows"] = [k for k, x in enumerate(lam) if x > 0]
+    if ker and cert.get("motion") is not None:
+        cert["motion"] = [_s(x) for x in ker[0]]
+    if rep.get("free_cone"):
+        rep["free_cone"]["lineality"] = [[_s(x) for x in v] for v in ker]
+    return M2, rep
+
+
+def _swap(M, report, other):
+    """Another report's certificate, equality rows, free cone and verdict, on this M."""
+    rep = copy.deepcopy(report)
+    for key in ("verdict", "certificate", "equality_rows", "free_cone"):
+        rep[key] = copy.deepcopy(other.get(key))
+    return M, rep
+
+
+def _edit_cone(M, report, how):
+    rep = copy.deepcopy(report)
+    cone = rep.get("free_cone") or {"lineality": [], "rays": []}
+    rep["free_cone"] = cone
+    lin, g = cone.setdefault("lineality", []), len(M[0])
+    if how == "drop" and lin:
+        lin.pop()
+    elif how == "dup" and lin:
+        lin.append(list(lin[0]))
+    elif how == "double" and lin:
+        lin[0] = [_s(2 * _exact(x)) for x in lin[0]]
+    elif how == "unit":
+        lin.append(["1", *["0"] * (g - 1)])
+    elif how == "ray" and lin:
+        cone.setdefault("rays", []).append([_s(-_exact(x)) for x in lin[0]])
+    else:
+        cone["rays"] = [*(cone.get("rays") or []), ["0"] * g]
+    return M, rep
+
+
+def _edit_equalities(M, report, how):
+    rep = copy.deepcopy(report)
+    n, eq = len(M), list(rep.get("equality_rows") or [])
+    rep["equality_rows"] = {"drop": eq[:-1], "all": list(range(n)), "none": [],
+                            "first": [0], "rest": list(range(1, n))}[how]
+    return M, rep
+
+
+def coordinated(name):
+    """(M', report'): a coordinated change of M and the certificate (see the helpers above)."""
+    M, report = _matrix(name), _report(name)
+    n, g = len(M), len(M[0])
+    small = st.integers(-2, 2)
+    return st.one_of(
+        st.tuples(st.lists(small, min_size=g, max_size=g), st.booleans()).map(
+            lambda a: _add_column(M, report, [Fraction(x) for x in a[0]], a[1])),
+        st.tuples(st.lists(st.lists(small, min_size=g, max_size=g), min_size=g, max_size=g), st.booleans()).map(
+            lambda a: _transform(M, report, [[Fraction(x) for x in r] for r in a[0]], a[1])),
+        st.tuples(st.integers(0, n - 1), st.sampled_from([Fraction(2), Fraction(1, 3), Fraction(-1), Fraction(0)]),
+                  st.booleans()).map(lambda a: _scale_row(M, report, *a)),
+        st.tuples(st.integers(0, n - 1), st.integers(0, g - 1), st.sampled_from([-1, 1, Fraction(1, 2)])).map(
+            lambda a: _resolve(M, report, *a)),
+        st.sampled_from(RATIONAL).map(lambda other: _swap(M, report, _report(other))),
+        st.sampled_from(["drop", "dup", "double", "unit", "ray", "zero"]).map(lambda h: _edit_cone(M, report, h)),
+        st.sampled_from(["drop", "all", "none", "first", "rest"]).map(lambda h: _edit_equalities(M, report, h)),
+    )
+
+
+def _fixed_coordinated(name):
+    """The same constructions at fixed arguments: the examples every run checks (and the broken-verifier test)."""
+    M, report = _matrix(name), _report(name)
+    n, g = len(M), len(M[0])
+    one = [Fraction(1)] + [Fraction(0)] * (g - 1)
+    identity = [[Fraction(int(i == j)) for j in range(g)] for i in range(g)]
+    singular = [list(r) for r in identity]
+    singular[-1] = [Fraction(0)] * g  # the last column of M T is 0: rank drops when it was needed
+    shear = [list(r) for r in identity]
+    shear[0] = [Fraction(1)] * g
+    out = [_add_column(M, report, one, False), _add_column(M, report, one, True),
+           _transform(M, report, singular, True), _transform(M, report, shear, True),
+           _transform(M, report, shear, False), _scale_row(M, report, 0, Fraction(2), True),
+           _scale_row(M, report, 0, Fraction(-1), True), _resolve(M, report, 0, 0, 1)]
+    out += [_swap(M, report, _report(other)) for other in RATIONAL if other != name]
+    out += [_edit_cone(M, report, h) for h in ("drop", "dup", "double", "unit", "ray", "zero")]
+    out += [_edit_equalities(M, report, h) for h in ("drop", "all", "none", "first", "rest")]
+    return out
+
+
+def _counterexamples(examples, check=None):
+    """The (M, report) the checker accepts although the recomputation refutes them."""
+    check = check or check_report
+    return [(M, rep) for M, rep in examples if check(M, rep).ok and not _valid_rational(M, rep)]
+
+
+@pytest.mark.parametrize("name", RATIONAL)
+def test_coordinated_rational_mutants(name):
+    @_examples(30)
+    @given(coordinated(name))
+    def run(example):
+        M, mutant = example
+        if check_report(M, mutant).ok:
+            assert _valid_rational(M, mutant), (M, mutant)
+
+    run()
+
+
+@pytest.mark.parametrize("name", RATIONAL)
+def test_fixed_coordinated_rational_mutants(name):
+    examples = _fixed_coordinated(name)
+    assert _counterexamples(examples) == []
+    # The recomputation is no constant: the genuine report is valid, and so is some mutant the checker accepts.
+    assert _valid_rational(_matrix(name), _report(name))
+    assert any(check_report(M, r).ok and _valid_rational(M, r) for M, r in examples)
+    assert any(not _valid_rational(M, r) for M, r in examples)
+
+
+@pytest.mark.parametrize("broken", ["no rank check", "no free-cone check"])
+def test_the_property_catches_a_broken_rational_checker(monkeypatch, broken):
+    """Switch a part of the checker off (adversarial finding F7): the fixed examples must expose it."""
+    import symclosure.verify.rational as rational
+
+    if broken == "no rank check":
+        monkeypatch.setattr(rational, "_rank_at_least", lambda Z, k: True)
+    else:
+        monkeypatch.setattr(rational, "_check_free_cone", lambda Z, g, cone: None)
+    found = [ex for name in RATIONAL for ex in _counterexamples(_fixed_coordinated(name))]
+    assert found, f"the property did not notice a checker with {broken}"
 
 
 @pytest.mark.parametrize("name", IRRATIONAL)
