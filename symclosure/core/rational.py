@@ -363,16 +363,19 @@ def _short_weights(weights, d) -> Vector:
     checks no more). ``lambda_i = d_i lambda'_i`` (lambda' primitive integers) is written with
     fractions; the primitive integer multiple of it carries the lcm of the denominators of the
     d_i, the contents of M's rows: about 6,000 bits on every weight for 300 rows scaled by
-    6-digit rationals. The integers are kept when they are no longer (small and integer M).
+    6-digit rationals. The integers are kept unless the fractions are a quarter shorter, so small
+    examples keep the integer weights a reader of the paper expects (Fig. 3d: (5, 5, 8), not (1, 1, 8/5)).
 
     >>> _short_weights((Fraction(1), Fraction(1)), (Fraction(1, 3), Fraction(1, 5)))
     (Fraction(5, 1), Fraction(3, 1))
+    >>> _short_weights((Fraction(5), Fraction(5), Fraction(8)), (Fraction(1, 5), Fraction(1, 5), Fraction(1, 5)))
+    (Fraction(5, 1), Fraction(5, 1), Fraction(8, 1))
     >>> _short_weights((Fraction(2), Fraction(3), Fraction(5)), (Fraction(1, 2**40), Fraction(1, 3**30), Fraction(1, 5**20)))
     (Fraction(1, 549755813888), Fraction(1, 68630377364883), Fraction(1, 19073486328125))
     """
     lam = [w * di for w, di in zip(linalg.primitive(weights), d)]
     ints = linalg.primitive(lam)
-    return ints if sum(map(_size, ints)) <= sum(map(_size, lam)) else tuple(lam)
+    return ints if 3 * sum(map(_size, ints)) <= 4 * sum(map(_size, lam)) else tuple(lam)
 
 
 def rational_pieces(matrix, g: int, method: str = "auto"):
