@@ -1,13 +1,23 @@
 """Fuzzing the independent verifier (issue 11): tampered reports are never accepted unless still a proof.
 
 Strategies take a genuine report (``tests/verify/data``, made by ``symclosure certify
---json``) and mutate one field: a number (+-1, negated, zero, scaled, huge, 0/0), an index,
-the verdict, a list (an entry dropped, duplicated or added), a type (null, true, {}, [],
-a string, a float), a deletion, or a new key. The property: when the checker accepts a
-mutant, an independent recomputation inside the test (fractions for rational M, 60-digit
-mpmath for irrational M, the paper's known verdicts for order 2) confirms that it is
-still a valid proof. Hostile files go through the command line too: exit 1 or 2, never a
-traceback.
+--json``; ``tests/fuzz/data/quartic``: an order-2 undetermined case) and mutate one field:
+a number (+-1, negated, zero, scaled, huge, 0/0), an index, the verdict, a list (an entry
+dropped, duplicated or added), a type (null, true, {}, [], a string, a float), a deletion,
+or a new key. Coordinated mutations change several fields, and M itself, together: a column
+M c appended, M T for a column operation T (vectors carried by T^-1 or not), a row scaled
+with its weight, weights re-solved for a perturbed M, another report's certificate, cone and
+equality-row edits; at order 2 weights or basis rescaled with every claim recomputed, a
+basis off the kernel or dependent, a definite reduced form claimed, a wrong inertia.
+
+The property: when the checker accepts a mutant, an independent recomputation inside the
+test confirms that it is still a proof. It shares no code with symclosure: fractions for
+rational M (the whole first-order contract of DESIGN.md, eq. 36-38: equality rows, basis
+rank, lineality spanning ker M), 60-digit mpmath for irrational M, sympy for order 2
+(gradients, Hessians, the reduced form Z^T (sum lambda_i Hess phi_i) Z, its minors,
+inertia and definiteness, the escape's Taylor coefficients). Tests switch parts of the
+checker off and show that the fixed coordinated examples expose each (adversarial finding
+F7). Hostile files go through the command line too: exit 1 or 2, never a traceback.
 
 Example counts are small by default (fast in CI). For a longer run set the environment
 variable ``SYMCLOSURE_FUZZ_EXAMPLES``, e.g.::
@@ -18,6 +28,7 @@ variable ``SYMCLOSURE_FUZZ_EXAMPLES``, e.g.::
 from __future__ import annotations
 
 import copy
+import functools
 import json
 import os
 import re
@@ -26,6 +37,7 @@ from pathlib import Path
 
 import mpmath
 import pytest
+import sympy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -39,6 +51,7 @@ DATA = Path(__file__).resolve().parents[1] / "verify" / "data"
 ROOT = Path(__file__).resolve().parents[2]
 MATRICES = ROOT / "derivations" / "matrices"
 SECOND = ROOT / "derivations" / "second_order"
+FUZZ_DATA = Path(__file__).resolve().parent / "data"  # quartic: an order-2 undetermined report
 SCALE = int(os.environ.get("SYMCLOSURE_FUZZ_EXAMPLES", "0") or 0)
 
 
@@ -49,7 +62,13 @@ def _examples(default: int) -> settings:
 
 
 def _report(name):
-    return json.loads((DATA / f"{name}.report.json").read_text())
+    own = FUZZ_DATA / f"{name}.report.json"
+    return json.loads((own if own.exists() else DATA / f"{name}.report.json").read_text())
+
+
+def _system_file(name):
+    own = FUZZ_DATA / f"{name}.toml"
+    return own if own.exists() else SECOND / f"{name}.toml"
 
 
 def _matrix(name):
@@ -143,6 +162,8 @@ def _exact(x) -> Fraction:
     """An exact rational from an int or a string "a", "a/b", "1.5e3" (never a float, a bool or 0/0)."""
     if isinstance(x, int) and not isinstance(x, bool):
         return Fraction(x)
+    if isinstance(x, sympy.Rational):  # the recomputation's own numbers
+        return Fraction(int(x.p), int(x.q))
     if not isinstance(x, str) or len(x) > 20_000:
         raise _Invalid(f"{x!r} is not an exact number")
     parts = x.split("/")
@@ -484,15 +505,13 @@ def test_fixed_coordinated_rational_mutants(name):
     assert any(not _valid_rational(M, r) for M, r in examples)
 
 
-@pytest.mark.parametrize("broken", ["no rank check", "no free-cone check"])
+@pytest.mark.parametrize("broken", ["_rank_at_least", "_check_free_cone", "_zero_combination"])
 def test_the_property_catches_a_broken_rational_checker(monkeypatch, broken):
-    """Switch a part of the checker off (adversarial finding F7): the fixed examples must expose it."""
+    """Switch a part of the checker off (adversarial finding F7: every rank bound holds, no free-cone check,
+    weights^T M = 0 unchecked): the fixed examples must expose it."""
     import symclosure.verify.rational as rational
 
-    if broken == "no rank check":
-        monkeypatch.setattr(rational, "_rank_at_least", lambda Z, k: True)
-    else:
-        monkeypatch.setattr(rational, "_check_free_cone", lambda Z, g, cone: None)
+    monkeypatch.setattr(rational, broken, (lambda Z, k: True) if broken == "_rank_at_least" else (lambda *a: None))
     found = [ex for name in RATIONAL for ex in _counterexamples(_fixed_coordinated(name))]
     assert found, f"the property did not notice a checker with {broken}"
 
@@ -510,23 +529,275 @@ def test_tampered_irrational_reports(name):
     run()
 
 
-# The verdicts of Table II of the paper (and of Fig. 3b's escape), known independently of the code.
-KNOWN = {"fig3d": ("fig3d", "form-closed"), "fig3b": ("fig3b", "not-form-closed")}
+# -- order 2: the contract recomputed with sympy from the genuine report's functions --------------------
+@functools.lru_cache(maxsize=None)
+def _truth(name):
+    """(system, X, phis, w0, M, Hessians) of a genuine order-2 report: sympy, exact, at w0."""
+    system = _report(name)["system"]
+    X = sympy.symbols(system["variables"])
+    names = dict(zip(system["variables"], X))
+    phis = [sympy.sympify(c["phi"], locals=names) for c in system["constraints"]]
+    at = {x: sympy.Rational(a) for x, a in zip(X, system["at"])}
+    M = [[sympy.nsimplify(sympy.simplify(sympy.diff(p, x).subs(at))) for x in X] for p in phis]
+    H = [sympy.Matrix([[sympy.simplify(sympy.diff(p, a, b).subs(at)) for b in X] for a in X]) for p in phis]
+    assert all(sympy.simplify(p.subs(at)) == 0 for p in phis)
+    return system, X, phis, at, M, H
 
 
-@pytest.mark.parametrize("name", sorted(KNOWN))
+def _exacts(v, length=None):
+    if not isinstance(v, list) or (length is not None and len(v) != length):
+        raise _Invalid(f"{v!r} is not a list of {length} numbers")
+    return [sympy.Rational(_exact(x).numerator, _exact(x).denominator) for x in v]
+
+
+def _claims(name, lam, Z):
+    """What weights lam and basis Z entail: (form sum lam_i H_i, reduced form Z^T F Z, leading minors, signs,
+    inertia) - the reduced form's inertia from its eigenvalues (sympy), independent of the minors."""
+    H = _truth(name)[5]
+    g = H[0].shape[0]
+    F = sympy.zeros(g, g)
+    for li, Hi in zip(lam, H):
+        F += li * Hi
+    F = F.applyfunc(sympy.nsimplify)
+    Zm = sympy.Matrix(Z).T if Z else sympy.zeros(g, 0)
+    R = (Zm.T * F * Zm).applyfunc(sympy.simplify)
+    k = R.shape[0]
+    minors = [sympy.simplify(R[:m, :m].det()) for m in range(1, k + 1)]
+    eig = [e for e, mult in R.eigenvals().items() for _ in range(mult)] if k else []
+    inertia = {"positive": sum(1 for e in eig if e > 0), "zero": sum(1 for e in eig if e == 0),
+               "negative": sum(1 for e in eig if e < 0)}
+    return F, R, minors, [int(sympy.sign(d)) for d in minors], inertia
+
+
+def _same(value, claim) -> bool:
+    return sympy.simplify(sympy.sympify(value) - sympy.Rational(str(_exact(claim)))) == 0
+
+
+def _contract2(name, report) -> None:
+    """Raise _Invalid unless ``report`` proves its verdict for the genuine system of ``name`` (DESIGN.md, order 2):
+    the system and M as derived; a valid undetermined first-order certificate; weights >= 0, nonzero,
+    weights^T M = 0; a basis of ker M_S (S the support); form, reduced form, minors, signs and inertia as
+    recomputed; form-closed iff the reduced form is negative definite (or the basis empty), undetermined only
+    without an escape and with a first-order motion, not-form-closed with an escape whose leading Taylor
+    coefficients are as claimed and positive (or the function vanishes identically)."""
+    system, X, phis, at, M, H = _truth(name)
+    n, g = len(M), len(X)
+    if not isinstance(report, dict) or not isinstance(report.get("system"), dict):
+        raise _Invalid("no system")
+    got = report["system"]
+    if got.get("variables") != system["variables"] or not isinstance(got.get("constraints"), list) or \
+            [c.get("phi") if isinstance(c, dict) else c for c in got["constraints"]] != \
+            [c["phi"] for c in system["constraints"]] or \
+            _exacts(got.get("at"), g) != [at[x] for x in X]:
+        raise _Invalid("another system")
+    rows = report.get("matrix")
+    if not isinstance(rows, list) or len(rows) != n or \
+            not all(_same(M[i][j], x) for i, r in enumerate(rows) for j, x in enumerate(_exacts(r, g))):
+        raise _Invalid("matrix is not the gradients at w0")
+    verdict, order, fo = report.get("verdict"), report.get("order"), report.get("first_order")
+    Ms = [[str(x) for x in r] for r in M]
+    if fo is not None:
+        _contract(Ms, fo)
+    if order == 1:
+        if fo is None or fo.get("verdict") != verdict or verdict == "undetermined" or \
+                report.get("second_order") is not None:
+            raise _Invalid("order 1 but first order does not decide")
+        return
+    if type(order) is not int or order != 2 or (fo is not None and fo.get("verdict") != "undetermined"):
+        raise _Invalid("order 2 without an undetermined first order")
+    so = report.get("second_order")
+    if not isinstance(so, dict):
+        raise _Invalid("no second_order")
+    lam = _exacts(so.get("weights"), n)
+    if any(x < 0 for x in lam) or all(x == 0 for x in lam) or \
+            any(sympy.simplify(sum(lam[i] * M[i][j] for i in range(n))) != 0 for j in range(g)):
+        raise _Invalid("weights")
+    S = [i for i in range(n) if lam[i] > 0]
+    basis = so.get("basis")
+    if not isinstance(basis, list):
+        raise _Invalid("basis")
+    Z = [_exacts(z, g) for z in basis]
+    MS = sympy.Matrix([M[i] for i in S])
+    if any(sympy.simplify(x) != 0 for z in Z for x in MS * sympy.Matrix(z)) or \
+            (Z and sympy.Matrix(Z).rank() != len(Z)) or len(Z) != g - MS.rank(simplify=True):
+        raise _Invalid("basis is not a basis of ker M_S")
+    if "weights_unique" in so:
+        E = fo.get("equality_rows") if isinstance(fo, dict) else None
+        if not isinstance(E, list):
+            raise _Invalid("weights_unique without equality rows")
+        ME = sympy.Matrix([M[i] for i in E])
+        if so["weights_unique"] not in (True, False) or so["weights_unique"] != (len(E) - ME.rank() == 1):
+            raise _Invalid("weights_unique")
+    F, R, minors, signs, inertia = _claims(name, lam, Z)
+    k = len(Z)
+    form = so.get("form", [[str(x) for x in F.row(a)] for a in range(g)])
+    if not isinstance(form, list) or len(form) != g or \
+            not all(_same(F[a, b], x) for a, r in enumerate(form) for b, x in enumerate(_exacts(r, g))):
+        raise _Invalid("form")
+    red = so.get("reduced_form")
+    if not isinstance(red, list) or len(red) != k or \
+            not all(_same(R[a, b], x) for a, r in enumerate(red) for b, x in enumerate(_exacts(r, k))):
+        raise _Invalid("reduced_form")
+    claimed = so.get("minor_signs")
+    if not all(_same(d, x) for d, x in zip(minors, _exacts(so.get("minors"), k))) or \
+            not isinstance(claimed, list) or any(type(c) is not int for c in claimed) or claimed != signs:
+        raise _Invalid("minors")
+    if "inertia" in so and so["inertia"] != inertia:
+        raise _Invalid("inertia")
+    definite = k == 0 or sympy.Matrix(R).is_negative_definite
+    escape = so.get("escape")
+    if verdict == "form-closed":
+        if not definite or escape is not None:
+            raise _Invalid("form-closed without a negative definite reduced form")
+    elif verdict == "undetermined":
+        if definite or escape is not None or fo is None:
+            raise _Invalid("undetermined, but order 2 decides (or no first-order motion)")
+    elif verdict == "not-form-closed":
+        _escape(phis, X, at, escape)
+    else:
+        raise _Invalid(f"verdict {verdict!r}")
+
+
+def _escape(phis, X, at, escape) -> None:
+    """An exact escape w0 + t v + t^2/2 a: each phi's first nonzero Taylor coefficient as claimed and > 0."""
+    if not isinstance(escape, dict) or not isinstance(escape.get("leading"), list) or \
+            len(escape["leading"]) != len(phis):
+        raise _Invalid("escape")
+    v, a = _exacts(escape.get("direction"), len(X)), _exacts(escape.get("acceleration"), len(X))
+    if all(x == 0 for x in v):
+        raise _Invalid("escape direction 0")
+    t = sympy.Symbol("t")
+    path = {x: at[x] + t * vi + t ** 2 * ai / 2 for x, vi, ai in zip(X, v, a)}
+    for phi, lead in zip(phis, escape["leading"]):
+        f = phi.subs(path)
+        if not isinstance(lead, dict):
+            raise _Invalid("escape.leading")
+        if lead.get("identically_zero") is True:
+            if sympy.simplify(f) != 0:
+                raise _Invalid("not identically zero")
+            continue
+        k = lead.get("order")
+        if lead.get("identically_zero") is not False or type(k) is not int or not 1 <= k <= 8:
+            raise _Invalid("escape order")
+        coeffs = sympy.Poly(sympy.series(f, t, 0, k + 1).removeO(), t).all_coeffs()[::-1]
+        coeffs += [0] * (k + 1 - len(coeffs))
+        if any(sympy.simplify(c) != 0 for c in coeffs[1:k]) or not _same(coeffs[k], lead.get("coefficient")) or \
+                not sympy.simplify(coeffs[k]) > 0:
+            raise _Invalid("escape coefficient")
+
+
+def _valid_order2(name, report) -> bool:
+    try:
+        _contract2(name, report)
+    except (_Invalid, ValueError, ZeroDivisionError, TypeError, AttributeError, IndexError, KeyError):
+        return False
+    return True
+
+
+def _set_claims(name, report, lam, Z, verdict=None):
+    """A self-consistent forgery: weights, basis and every claim they entail recomputed (verdict as given)."""
+    rep = copy.deepcopy(report)
+    so = rep["second_order"]
+    F, R, minors, signs, inertia = _claims(name, lam, Z)
+    so.update(weights=[str(x) for x in lam], basis=[[str(x) for x in z] for z in Z],
+              form=[[str(x) for x in F.row(a)] for a in range(F.shape[0])],
+              reduced_form=[[str(x) for x in R.row(a)] for a in range(R.shape[0])],
+              minors=[str(d) for d in minors], minor_signs=signs, inertia=inertia)
+    if verdict is not None:
+        rep["verdict"] = verdict
+        if verdict != "not-form-closed":
+            so["escape"] = None
+    return rep
+
+
+def _fixed_order2(name):
+    """Coordinated order-2 mutants: verdicts flipped with the evidence made to match, weights or basis
+    rescaled (valid), a basis vector off the kernel, a reduced form of the other sign, another report's block."""
+    report = _report(name)
+    so = report["second_order"]
+    lam, Z = _exacts(so["weights"]), [_exacts(z) for z in so["basis"]]
+    g = len(Z[0]) if Z else len(lam)
+    out = [_set_claims(name, report, [2 * x for x in lam], Z), _set_claims(name, report, lam, [[3 * x for x in z]
+                                                                                             for z in Z])]
+    for verdict in ("form-closed", "undetermined", "not-form-closed"):
+        out.append(_set_claims(name, report, lam, Z, verdict))
+        off = [[x + (1 if j == 0 else 0) for j, x in enumerate(z)] for z in Z] or [[1] + [0] * (g - 1)]
+        out.append(_set_claims(name, report, lam, off, verdict))
+        other = [-x for x in lam]
+        out.append(_set_claims(name, report, other, Z, verdict))
+    for sgn in (-1, 1):  # the reduced form claimed definite (minors to match), whatever it is
+        for verdict in ("form-closed", "undetermined"):
+            lie = copy.deepcopy(report)
+            lso = lie["second_order"]
+            k = len(lso["reduced_form"])
+            lso["reduced_form"] = [[str(sgn * int(a == b)) for b in range(k)] for a in range(k)]
+            lso["minors"] = [str(sgn ** m) for m in range(1, k + 1)]
+            lso["minor_signs"] = [sgn ** m for m in range(1, k + 1)]
+            lso["inertia"] = {"positive": k * (sgn > 0), "zero": 0, "negative": k * (sgn < 0)}
+            lso["escape"] = None
+            lie["verdict"] = verdict
+            out.append(lie)
+    out.append(_set_claims(name, report, lam, [], "form-closed"))  # no basis: claims ker M_S = {0}
+    out += [_set_claims(name, report, lam, Z + Z, v) for v in ("form-closed", "undetermined", "not-form-closed")]
+    for key, value in (("inertia", {"positive": 1, "zero": 1, "negative": 1}),
+                       ("inertia", {"positive": 0, "zero": 0, "negative": len(Z)}),
+                       ("weights_unique", not so.get("weights_unique"))):
+        wrong = copy.deepcopy(report)
+        wrong["second_order"][key] = value
+        out.append(wrong)
+    for other in ORDER2:
+        if other != name:
+            swap = copy.deepcopy(report)
+            swap["second_order"] = copy.deepcopy(_report(other)["second_order"])
+            swap["verdict"] = _report(other)["verdict"]
+            out.append(swap)
+    return out
+
+
+def _order2_counterexamples(name, examples):
+    system = system_functions(read_system(_system_file(name)))
+    return [m for m in examples if check_second_order_report(m, system).ok and not _valid_order2(name, m)]
+
+
+# The verdicts of Table II of the paper (and of Fig. 3b's escape), known independently of the code; quartic's
+# (order 2 undetermined: the reduced form is 0) is judged by the recomputation alone.
+KNOWN = {"fig3d": "form-closed", "fig3b": "not-form-closed", "quartic": None}
+ORDER2 = sorted(KNOWN)
+
+
+@pytest.mark.parametrize("name", ORDER2)
 def test_tampered_order2_reports(name):
-    system_file, truth = KNOWN[name]
-    system = system_functions(read_system(SECOND / f"{system_file}.toml"))
+    system = system_functions(read_system(_system_file(name)))
     base = _report(name)
+    assert check_second_order_report(base, system).ok and _valid_order2(name, base)
 
     @_examples(6)
-    @given(mutants(base))
+    @given(st.one_of(mutants(base), st.sampled_from(_fixed_order2(name))))
     def run(mutant):
         if check_second_order_report(mutant, system).ok:
-            assert mutant["verdict"] == truth, mutant
+            assert _valid_order2(name, mutant), mutant
+            assert KNOWN[name] in (None, mutant["verdict"]), mutant
 
     run()
+
+
+@pytest.mark.parametrize("name", ORDER2)
+def test_fixed_coordinated_order2_mutants(name):
+    examples = _fixed_order2(name)
+    assert _order2_counterexamples(name, examples) == []
+    assert any(_valid_order2(name, m) for m in examples)  # the rescaled weights and basis are proofs still
+    assert any(not _valid_order2(name, m) for m in examples)
+
+
+@pytest.mark.parametrize("broken", ["_zero", "_rank_at_least", "_inertia", "_unique"])
+def test_the_property_catches_a_broken_order2_checker(monkeypatch, broken):
+    """A part of the order-2 checker switched off (adversarial finding F7: every zero test answers "zero";
+    no rank bound; inertia or weights_unique unchecked): the fixed examples must expose it."""
+    import symclosure.verify.order2 as order2
+
+    monkeypatch.setattr(order2, broken, (lambda e, what: True) if broken == "_zero" else (lambda *a, **k: None))
+    found = {name: _order2_counterexamples(name, _fixed_order2(name)) for name in ORDER2}
+    assert any(found.values()), f"the property did not notice an order-2 checker with {broken} switched off"
 
 
 # -- hostile files through the command line ----------------------------------------------------
