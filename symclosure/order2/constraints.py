@@ -45,6 +45,7 @@ __all__ = [
     "exact_value",
     "path_series",
     "positive_step",
+    "value_bits",
     "system_from_text",
     "taylor2",
     "tidy",
@@ -589,8 +590,60 @@ def system_from_text(variables, constraints, at, names=(), *, name: str = "", so
         step=None if step is None else positive_step(step, f"{pre}heuristic.step"),
         relative=tuple(bool(x) for x in relative),
     )
+    point = dict(zip(system.variables, w0))
+    for i, phi in enumerate(exprs):
+        value_bits(phi, point, f"{pre}constraint[{i}].phi")
     check_active(system, pre)
     return system
+
+
+def value_bits(e, point: dict, what: str) -> float:
+    """A bound on the bits of every exact number made by evaluating ``e`` at ``point``; LimitError beyond MAX_DIGITS.
+
+    Each node once: a rational its numerator's and denominator's bits, a variable its value's; a sum the largest
+    term's + log2(terms); a product the sum; a power ``b**(p/q)`` |p| times its base's. ``((x + 1)**2 + 1)**2 ...``
+    squared 26 times is about 40 million bits at x = 0: refused before anything evaluates it (the verifier has its
+    own twin, ``verify.order2._small_at``).
+
+    >>> x = sympy.Symbol("x")
+    >>> value_bits((x + 1)**3, {x: sympy.Integer(7)}, "phi") < 30  # 8**3 = 512 has 10 bits
+    True
+    >>> t = x
+    >>> for _ in range(20):
+    ...     t = (t + 1)**2
+    >>> value_bits(t, {x: sympy.Integer(0)}, "f.toml: constraint[0].phi")
+    Traceback (most recent call last):
+    ...
+    symclosure.errors.LimitError: f.toml: constraint[0].phi: evaluated at w0 it could make a number of more than 1,000 digits (about 3.6e+03 bits; limit symclosure.limits.MAX_DIGITS = 1,000)
+    """
+    cap = limits.MAX_DIGITS * 3.3219280948873626  # log2(10)
+    memo: dict = {}
+
+    def bits(x) -> float:
+        if x in memo:
+            return memo[x]
+        if x.is_Rational:
+            out = float(int(x.p).bit_length() + int(x.q).bit_length())
+        elif x.is_Symbol:
+            out = bits(point[x]) if x in point else 1.0
+        elif not x.args:  # pi, E
+            out = 2.0
+        elif x.is_Add:
+            out = max(bits(a) for a in x.args) + len(x.args).bit_length()
+        elif x.is_Mul:
+            out = sum(bits(a) for a in x.args)
+        elif x.is_Pow and x.exp.is_Rational:
+            out = abs(int(x.exp.p)) * bits(x.base) + 1
+        else:  # functions and powers by expressions: their arguments
+            out = sum(bits(a) for a in x.args) + 1
+        if out > cap:
+            raise LimitError(f"{what}: evaluated at w0 it could make a number of more than {limits.MAX_DIGITS:,} "
+                             f"digits (about {min(out, 1e18):.2g} bits; limit symclosure.limits.MAX_DIGITS = "
+                             f"{limits.MAX_DIGITS:,})")
+        memo[x] = out
+        return out
+
+    return bits(e)
 
 
 def unique_names(names, where: str, what: str, field: str = "") -> None:
