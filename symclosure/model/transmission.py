@@ -322,7 +322,21 @@ def transmission_graph(transmission: Transmission, fingers) -> nx.DiGraph:
 
 
 def _rows(G: nx.DiGraph) -> dict:
-    """Velocity rows of every node (None: independent of the joints, through a compliant element)."""
+    """Velocity rows of every node (None: independent of the joints, through a compliant element).
+
+    Computed once per graph (K, the locks and the hand's class each ask): the memo is keyed by the
+    graph's nodes and edges, so a graph changed afterwards is derived again.
+    """
+    key = (tuple(G.nodes), tuple(G.edges))
+    memo = G.graph.get("_velocity_rows")
+    if memo is not None and memo[0] == key:
+        return memo[1]
+    rows = _derive_rows(G)
+    G.graph["_velocity_rows"] = (key, rows)
+    return rows
+
+
+def _derive_rows(G: nx.DiGraph) -> dict:
     joints = G.graph["joints"]
     symbols = [sympy.Symbol(j, real=True) for j in joints]
     rows = {}
@@ -348,7 +362,8 @@ def velocity_row(G: nx.DiGraph, node: str) -> sympy.Matrix | None:
     r"""The row r with :math:`\dot q_{node} = r\,\dot\theta`, or None if independent of the joints."""
     if node not in G:
         raise InputError(f"transmission: no member {node!r}")
-    return _rows(G)[node]
+    row = _rows(G)[node]
+    return None if row is None else row.copy()  # the memo's rows are shared
 
 
 def unidirectional_matrix(G: nx.DiGraph) -> tuple[sympy.Matrix, list[str], list[str]]:
