@@ -164,7 +164,9 @@ def run(args) -> int:
         if model is None:  # a matrix file: embed its own entries, as the verifier reads them (check --matrix compares)
             entries = _file_entries(args.file, entries)
     if model is not None and result.decided and result.verdict.value == "undetermined":
-        if model.grasp.pairings and not model.grasp.contacts:  # shapes give the constraint functions: order 2
+        from symclosure.order2.from_model import has_constraint_functions
+
+        if has_constraint_functions(model):  # shapes give the constraint functions: order 2
             from symclosure.order2.from_model import system_from_model
             from symclosure.order2.second_order import certify_second_order, second_order_summary
 

@@ -660,11 +660,6 @@ def _verdict(doc: _Doc, model, M):
     return result
 
 
-def _order2_available(model) -> bool:
-    """Whether ``symclosure certify`` goes on to order 2 for an undetermined grasp of this model (contacts from shapes)."""
-    return bool(model.grasp.pairings) and not model.grasp.contacts
-
-
 def _sign_word(x: int) -> str:
     return {1: "> 0", 0: "= 0", -1: "< 0"}[x]
 
@@ -678,12 +673,12 @@ def _second_order(doc: _Doc, model, configuration, result) -> None:
     :func:`symclosure.verify.order2.check_second_order_report`.
     """
     from symclosure.core.certificate import Undecided, Verdict
-    from symclosure.order2.from_model import system_from_model
+    from symclosure.order2.from_model import has_constraint_functions, system_from_model
     from symclosure.order2.second_order import certify_second_order
 
     if result is None or result.verdict is not Verdict.UNDETERMINED:
         return
-    if not _order2_available(model):
+    if not has_constraint_functions(model):
         doc.text("Order 2 needs the constraint functions $\\varphi_i(w)$, which come from the shapes of the object "
                  "and the pads; contacts placed by hand (a location and a normal) give only $\\boldsymbol{M}$, so "
                  "\\texttt{symclosure certify} stops at first order for this model too.")

@@ -26,7 +26,13 @@ import sympy
 from symclosure.errors import InputError
 from symclosure.order2.constraints import ConstraintSystem
 
-__all__ = ["system_from_model"]
+__all__ = ["has_constraint_functions", "system_from_model"]
+
+
+def has_constraint_functions(model) -> bool:
+    """Whether the model's shapes give its unilateral constraint functions, so that an undetermined grasp goes on
+    to order 2 (``certify``, ``derive``, ``sweep``): every contact from a (feature, pad) pairing, none placed by hand."""
+    return bool(model.grasp.pairings) and not model.grasp.contacts
 
 
 def system_from_model(model, assignments=None) -> ConstraintSystem:

@@ -231,7 +231,9 @@ def _decide(spec: SweepSpec, model, M, gm, assignments) -> dict:
             out["_margin"] = m
     if verdict != "undetermined" or spec.order == 1:
         return out
-    if not (model.grasp.pairings and not model.grasp.contacts):
+    from symclosure.order2.from_model import has_constraint_functions
+
+    if not has_constraint_functions(model):
         out["reason"] = "order 2 needs the contacts given by shapes (pads and features); this model places them by hand"
         return out
     from symclosure.core.certificate import Undecided
