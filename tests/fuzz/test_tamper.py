@@ -176,10 +176,10 @@ def _exact(x) -> Fraction:
     return num / den
 
 
-def _vec(v, length) -> list:
+def _vec(v, length, num=_exact) -> list:
     if not isinstance(v, list) or len(v) != length:
         raise _Invalid(f"{v!r} is not a vector of {length} numbers")
-    return [_exact(x) for x in v]
+    return [num(x) for x in v]
 
 
 def _indices(v, n) -> list:
@@ -188,7 +188,7 @@ def _indices(v, n) -> list:
     return v
 
 
-def _contract(M, report) -> None:
+def _contract(M, report, num=_exact) -> None:
     """Raise _Invalid unless ``report`` proves its verdict for M (eq. 36-38), every claim recomputed:
 
     not-form-closed: M w > 0 and no equality rows; form-closed: weights > 0, weights^T M = 0, every row an
@@ -197,7 +197,7 @@ def _contract(M, report) -> None:
     is strict off the equality rows, and a free cone (when given) whose lineality is a basis of ker M
     (in ker M, independent, g - rank M of them) and whose rays are nonzero vectors of C.
     """
-    M = [[_exact(x) for x in row] for row in M]
+    M = [[num(x) for x in row] for row in M]
     n, g = len(M), len(M[0])
     if not isinstance(report, dict) or not isinstance(report.get("certificate"), dict):
         raise _Invalid("no certificate")
@@ -209,12 +209,12 @@ def _contract(M, report) -> None:
     Mv = lambda v: [sum(a * b for a, b in zip(row, v)) for row in M]  # noqa: E731
     lTM = lambda lam: [sum(lam[i] * M[i][j] for i in range(n)) for j in range(g)]  # noqa: E731
     if verdict == "not-form-closed":
-        if not all(x > 0 for x in Mv(_vec(cert.get("motion"), g))) or eq:
+        if not all(x > 0 for x in Mv(_vec(cert.get("motion"), g, num))) or eq:
             raise _Invalid("M w is not > 0, or equality rows are claimed")
         return
     if verdict not in ("form-closed", "undetermined"):
         raise _Invalid(f"verdict {verdict!r}")
-    lam = _vec(cert.get("weights"), n)
+    lam = _vec(cert.get("weights"), n, num)
     if any(x != 0 for x in lTM(lam)) or any(x < 0 for x in lam) or all(x == 0 for x in lam):
         raise _Invalid("weights^T M != 0, or weights not >= 0 and nonzero")
     if verdict == "form-closed":
@@ -223,7 +223,7 @@ def _contract(M, report) -> None:
                 _rank([M[i] for i in basis]) != g:
             raise _Invalid("weights not > 0, equality rows not all rows, or basis rows not of rank g")
         return
-    w = _vec(cert.get("motion"), g)
+    w = _vec(cert.get("motion"), g, num)
     Mw = Mv(w)
     if all(x == 0 for x in w) or any(x < 0 for x in Mw):
         raise _Invalid("motion zero or M w not >= 0")
@@ -234,8 +234,8 @@ def _contract(M, report) -> None:
         return
     if not isinstance(cone, dict):
         raise _Invalid("free_cone is not an object")
-    lin = [_vec(v, g) for v in (cone.get("lineality") or [])]
-    rays = [_vec(v, g) for v in (cone.get("rays") or [])]
+    lin = [_vec(v, g, num) for v in (cone.get("lineality") or [])]
+    rays = [_vec(v, g, num) for v in (cone.get("rays") or [])]
     if any(any(x != 0 for x in Mv(v)) for v in lin) or _rank(lin) != len(lin) or len(lin) != g - _rank(M):
         raise _Invalid("the lineality is not a basis of ker M")
     if any(all(x == 0 for x in r) or any(x < 0 for x in Mv(r)) for r in rays):
@@ -251,33 +251,233 @@ def _valid_rational(M, report) -> bool:
     return True
 
 
-def _num(x):
-    import sympy
+# -- irrational M: exact arithmetic in the cyclotomic field Q(zeta), zeta = exp(i pi/180) ------------------
+_z = sympy.Symbol("z")
+_PHI = sympy.Poly(sympy.cyclotomic_poly(360, _z), _z, domain="QQ")
 
-    return mpmath.mpf(sympy.N(sympy.sympify(x), 60))
+
+class _K:
+    """An element of Q(zeta_360) (every rational, sqrt(2), sqrt(3), sqrt(5), cos and sin of whole degrees):
+    a polynomial in zeta mod the 360th cyclotomic polynomial, so = 0 is exact; a sign is read off a value
+    computed at rising precision until it clears its error (never for 0, which is decided first)."""
+
+    __slots__ = ("p",)
+
+    def __init__(self, p):
+        self.p = p.rem(_PHI)
+
+    @staticmethod
+    def of(q) -> _K:
+        return _K(sympy.Poly(sympy.Rational(q), _z, domain="QQ"))
+
+    @staticmethod
+    def zeta(k) -> _K:
+        return _K(sympy.Poly(_z ** (k % 360), _z, domain="QQ"))
+
+    def _k(self, other):
+        return other if isinstance(other, _K) else _K.of(sympy.Rational(str(other)) if isinstance(other, Fraction)
+                                                         else other)
+
+    def __add__(self, other):
+        return _K(self.p + self._k(other).p)
+
+    __radd__ = __add__
+
+    def __sub__(self, other):
+        return _K(self.p - self._k(other).p)
+
+    def __rsub__(self, other):
+        return _K(self._k(other).p - self.p)
+
+    def __neg__(self):
+        return _K(-self.p)
+
+    def __mul__(self, other):
+        return _K(self.p * self._k(other).p)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other):
+        other = self._k(other)
+        if other.p.is_zero:
+            raise ZeroDivisionError("division by an exact zero")
+        return _K(self.p * other.p.invert(_PHI))
+
+    def sign(self) -> int:
+        if self.p.is_zero:
+            return 0
+        coeffs = [sympy.Rational(c) for c in self.p.all_coeffs()[::-1]]
+        for dps in (50, 200, 1000, 5000):
+            with mpmath.workdps(dps + 10):
+                w = mpmath.expjpi(mpmath.mpf(1) / 180)
+                v = mpmath.fsum(mpmath.mpf(c.p) / c.q * w ** k for k, c in enumerate(coeffs))
+                if abs(v.imag) > mpmath.mpf(10) ** (-dps // 2) * (1 + abs(v)):
+                    raise _Invalid("a complex number where a real one is meant")
+                if abs(v.real) > mpmath.mpf(10) ** (-dps):
+                    return 1 if v.real > 0 else -1
+        raise _Invalid("a sign not decided at 5000 digits")
+
+    def __eq__(self, other):
+        return (self - other).p.is_zero
+
+    def __ne__(self, other):
+        return not self == other
+
+    def __gt__(self, other):
+        return (self - other).sign() > 0
+
+    def __lt__(self, other):
+        return (self - other).sign() < 0
+
+    def __ge__(self, other):
+        return (self - other).sign() >= 0
+
+    def __le__(self, other):
+        return (self - other).sign() <= 0
+
+    __hash__ = None
+
+
+_SQRT = {2: _K.zeta(45) + _K.zeta(-45), 3: _K.zeta(30) + _K.zeta(-30), 5: 2 * (_K.zeta(36) + _K.zeta(-36)) - 1}
+
+
+def _sqrt(m: int) -> _K:
+    out, r = _K.of(1), m
+    for p in (2, 3, 5):
+        while r % (p * p) == 0:
+            r //= p * p
+            out = out * p
+        if r % p == 0:
+            r //= p
+            out = out * _SQRT[p]
+    if r != 1:
+        raise _Invalid(f"sqrt({m}) is outside Q(zeta_360)")
+    return out
+
+
+def _field(e) -> _K:
+    """The sympy number e in Q(zeta_360), or _Invalid."""
+    if e.is_Rational:
+        return _K.of(e)
+    if e.is_Add or e.is_Mul:
+        parts = [_field(a) for a in e.args]
+        out = parts[0]
+        for a in parts[1:]:
+            out = out + a if e.is_Add else out * a
+        return out
+    if e.is_Pow and e.exp.is_Rational and e.exp.q in (1, 2) and abs(e.exp.p) <= 64:
+        base = _field(e.base) if e.exp.q == 1 else None
+        if e.exp.q == 2:
+            if not (e.base.is_Rational and e.base > 0):
+                raise _Invalid(f"{e} is outside Q(zeta_360)")
+            base = _sqrt(int(e.base.p)) / _sqrt(int(e.base.q))
+        out = _K.of(1)
+        for _ in range(abs(e.exp.p)):
+            out = out * base
+        return out if e.exp.p > 0 else _K.of(1) / out
+    if isinstance(e, (sympy.cos, sympy.sin)):
+        q = e.args[0] / sympy.pi
+        if not (q.is_Rational and (180 * q).is_integer):
+            raise _Invalid(f"{e} is not at a whole degree")
+        k = int(180 * q)
+        if isinstance(e, sympy.cos):
+            return (_K.zeta(k) + _K.zeta(-k)) / 2
+        return (_K.zeta(k) - _K.zeta(-k)) * _K.zeta(270) / 2
+    raise _Invalid(f"{e} is outside Q(zeta_360)")
+
+
+def _algebraic(x) -> _K:
+    """An entry of M or of a certificate on an irrational path, exactly (bounded text; never a float)."""
+    if isinstance(x, _K):
+        return x
+    if isinstance(x, int) and not isinstance(x, bool):
+        return _K.of(x)
+    if not isinstance(x, str) or len(x) > 2000 or x.count("**") > 1:
+        raise _Invalid(f"{x!r} is not an exact number the test reads")
+    return _field(sympy.sympify(x, locals={"E": sympy.E}))
+
+
+def _solve(A, b):
+    """The unique x with A x = b (A square, exact), or _Invalid."""
+    k = len(A)
+    if any(len(r) != k for r in A) or _rank(A) != k:
+        raise _Invalid("a solved entry's system is not square and nonsingular")
+    T = [list(r) + [bi] for r, bi in zip(A, b)]
+    for c in range(k):
+        p = next(i for i in range(c, k) if T[i][c] != 0)
+        T[c], T[p] = T[p], T[c]
+        T[c] = [x / T[c][c] for x in T[c]]
+        for i in range(k):
+            if i != c and T[i][c] != 0:
+                T[i] = [a - T[i][c] * bb for a, bb in zip(T[i], T[c])]
+    return [r[k] for r in T]
+
+
+def _filled(M, report):
+    """The report with its solved (null) entries solved exactly (Certificate: weights null exactly on
+    basis_rows B, lambda_B^T M[B, J] = -sum_{i not in B} lambda_i M[i, J]; motion and lineality null exactly
+    on J = pivot_columns, M[B, J] w_J = -M[B, F] w_F)."""
+    rep = copy.deepcopy(report)
+    cert = rep.get("certificate")
+    if not isinstance(cert, dict):
+        return rep
+    n, g = len(M), len(M[0])
+    B, J = cert.get("basis_rows"), cert.get("pivot_columns")
+    cols = list(range(g)) if J is None else J
+    lam = cert.get("weights")
+    if isinstance(lam, list) and None in lam:
+        B = _indices(B, n)
+        if [i for i, x in enumerate(lam) if x is None] != sorted(B):
+            raise _Invalid("weights are not null exactly on basis_rows")
+        known = {i: _algebraic(x) for i, x in enumerate(lam) if x is not None}
+        rhs = [-sum((known[i] * M[i][j] for i in known), _K.of(0)) for j in cols]
+        for i, x in zip(B, _solve([[M[i][j] for i in B] for j in cols], rhs)):
+            lam[i] = x
+    vectors = [cert.get("motion")] + list(((rep.get("free_cone") or {}).get("lineality") or []))
+    for v in vectors:
+        if isinstance(v, list) and None in v:
+            B, J = _indices(B, n), _indices(J, g)
+            if [j for j, x in enumerate(v) if x is None] != sorted(J):
+                raise _Invalid("a vector is not null exactly on pivot_columns")
+            F = [j for j in range(g) if j not in J]
+            rhs = [-sum((M[i][j] * _algebraic(v[j]) for j in F), _K.of(0)) for i in B]
+            for j, x in zip(J, _solve([[M[i][j] for j in J] for i in B], rhs)):
+                v[j] = x
+    return rep
+
+
+def _contract_irrational(M, report) -> None:
+    """:func:`_contract` in Q(zeta_360), after the solved entries are solved; the pivot claim (M[B, J]
+    nonsingular, rank of the equality rows = |B|) and a scaling (factors > 0, diag(r) M diag(c) rational)."""
+    M = [[_algebraic(x) for x in row] for row in M]
+    n, g = len(M), len(M[0])
+    full = _filled(M, report)
+    _contract(M, full, num=_algebraic)
+    cert = full["certificate"]
+    if cert.get("pivot_columns") is not None:
+        B, J = _indices(cert.get("basis_rows"), n), _indices(cert["pivot_columns"], g)
+        E = full.get("equality_rows") or []
+        if len(B) != len(J) or not set(B) <= set(E) or _rank([[M[i][j] for j in J] for i in B]) != len(B) or \
+                _rank([M[i] for i in E]) != len(B):
+            raise _Invalid("pivot claim")
+    if full.get("path") == "scaled-to-rational" or "scaling" in full:
+        sc = full.get("scaling")
+        if not isinstance(sc, dict):
+            raise _Invalid("no scaling")
+        r, c = _vec(sc.get("rows"), n, _algebraic), _vec(sc.get("columns"), g, _algebraic)
+        if not all(x > 0 for x in r + c) or \
+                any((r[i] * M[i][j] * c[j]).p.degree() > 0 for i in range(n) for j in range(g)):
+            raise _Invalid("scaling")
 
 
 def _valid_irrational(M, report) -> bool:
-    """The same recomputation with 60-digit numbers (|x| < 1e-40 counts as 0); solved (null) entries skipped."""
-    with mpmath.workdps(60):
-        M = [[_num(x) for x in row] for row in M]
-        n, g = len(M), len(M[0])
-        cert = report["certificate"]
-        zero = lambda x: abs(x) < mpmath.mpf(10) ** -40  # noqa: E731
-        if report["verdict"] == "not-form-closed":
-            w = [_num(x) for x in cert["motion"]]
-            return all(sum(a * b for a, b in zip(row, w)) > 0 for row in M)
-        lam = cert["weights"]
-        if None not in lam:
-            lam = [_num(x) for x in lam]
-            if not all(zero(sum(lam[i] * M[i][j] for i in range(n))) for j in range(g)):
-                return False
-            if report["verdict"] == "form-closed" and not all(x > 0 for x in lam):
-                return False
-        if report["verdict"] == "undetermined" and None not in cert["motion"]:
-            w = [_num(x) for x in cert["motion"]]
-            return any(not zero(x) for x in w) and all(sum(a * b for a, b in zip(row, w)) > -10 ** -40 for row in M)
-        return True
+    """Whether the report is a proof of its verdict for M, recomputed exactly in Q(zeta_360)."""
+    try:
+        _contract_irrational(M, report)
+    except (_Invalid, ValueError, ZeroDivisionError, TypeError, AttributeError, IndexError, KeyError,
+            sympy.SympifyError, RecursionError):
+        return False
+    return True
 
 
 RATIONAL = ["eq41", "eq47", "fig3a", "eq55_scaled", "lynch_park_12_7"]
@@ -300,6 +500,14 @@ def test_tampered_rational_reports(name):
 # -- coordinated mutations: several fields (and M itself) changed together -------------------------------
 def _s(x: Fraction) -> str:
     return str(x)
+
+
+def _comb(pairs) -> str:
+    """sum c * x over (c, x) as an exact string: a rational when every x is one, else an expression."""
+    try:
+        return _s(sum((c * _exact(x) for c, x in pairs), Fraction(0)))
+    except _Invalid:
+        return " + ".join(f"({c})*({x})" for c, x in pairs if c != 0) or "0"
 
 
 def _inverse(T):
@@ -340,8 +548,7 @@ def _map_vectors(report, f):
 def _add_column(M, report, c, complete):
     """M' = [M | M c]: rank unchanged, ker M' one larger. Vectors get a 0; with ``complete`` the lineality also
     gets the new kernel vector (c, -1), and a form-closed report a g+1'th basis row (it cannot be nonsingular)."""
-    Q = [[_exact(x) for x in r] for r in M]
-    M2 = [[*r, _s(sum(a * b for a, b in zip(row, c)))] for r, row in zip(M, Q)]
+    M2 = [[*r, _comb(zip(c, r))] for r in M]
     rep = copy.deepcopy(report)
     _map_vectors(rep, lambda v: [*v, "0"])
     rep["g"] = len(M2[0])
@@ -358,20 +565,22 @@ def _add_column(M, report, c, complete):
 def _transform(M, report, T, carry):
     """M' = M T (column operations): weights^T M' = 0 still; with ``carry`` (and T invertible) the motion,
     lineality and rays become T^-1 v, so M' T^-1 v = M v and a valid report stays valid."""
-    Q = [[_exact(x) for x in r] for r in M]
-    g = len(Q[0])
-    M2 = [[_s(sum(row[k] * T[k][j] for k in range(g))) for j in range(g)] for row in Q]
+    g = len(M[0])
+    M2 = [[_comb((T[k][j], row[k]) for k in range(g)) for j in range(g)] for row in M]
     rep = copy.deepcopy(report)
     Ti = _inverse(T)
     if carry and Ti is not None:
-        _map_vectors(rep, lambda v: [_s(sum(Ti[i][k] * _exact(v[k]) for k in range(g))) for i in range(g)])
+        try:
+            _map_vectors(rep, lambda v: [_s(sum(Ti[i][k] * _exact(v[k]) for k in range(g))) for i in range(g)])
+        except _Invalid:  # a solved (null) entry: carried as it is
+            pass
     return M2, rep
 
 
 def _scale_row(M, report, i, c, carry):
     """Row i of M times c; with ``carry`` weight i divided by c (a valid proof for c > 0)."""
     M2 = [list(r) for r in M]
-    M2[i] = [_s(c * _exact(x)) for x in M2[i]]
+    M2[i] = [_comb([(c, x)]) for x in M2[i]]
     rep = copy.deepcopy(report)
     lam = rep["certificate"].get("weights")
     if carry and lam is not None and c != 0:
@@ -399,6 +608,15 @@ def _resolve(M, report, i, j, delta):
     if rep.get("free_cone"):
         rep["free_cone"]["lineality"] = [[_s(x) for x in v] for v in ker]
     return M2, rep
+
+
+def _nudge(M, report, key, eps):
+    """An entry of the weights or the motion moved by a tiny eps: a near-zero that is no zero."""
+    rep = copy.deepcopy(report)
+    v = rep["certificate"].get(key)
+    if isinstance(v, list) and v and v[0] is not None:
+        v[0] = f"({v[0]}) + {eps}"
+    return M, rep
 
 
 def _swap(M, report, other):
@@ -458,7 +676,8 @@ def coordinated(name):
 
 
 def _fixed_coordinated(name):
-    """The same constructions at fixed arguments: the examples every run checks (and the broken-verifier test)."""
+    """The same constructions at fixed arguments: the examples every run checks (and the broken-verifier test);
+    for irrational M without the re-solved weights (they need a rational M)."""
     M, report = _matrix(name), _report(name)
     n, g = len(M), len(M[0])
     one = [Fraction(1)] + [Fraction(0)] * (g - 1)
@@ -470,8 +689,11 @@ def _fixed_coordinated(name):
     out = [_add_column(M, report, one, False), _add_column(M, report, one, True),
            _transform(M, report, singular, True), _transform(M, report, shear, True),
            _transform(M, report, shear, False), _scale_row(M, report, 0, Fraction(2), True),
-           _scale_row(M, report, 0, Fraction(-1), True), _resolve(M, report, 0, 0, 1)]
-    out += [_swap(M, report, _report(other)) for other in RATIONAL if other != name]
+           _scale_row(M, report, 0, Fraction(-1), True)]
+    if name in RATIONAL:
+        out.append(_resolve(M, report, 0, 0, 1))
+    out += [_nudge(M, report, key, Fraction(1, 10**e)) for key in ("weights", "motion") for e in (30, 45)]
+    out += [_swap(M, report, _report(other)) for other in RATIONAL + IRRATIONAL if other != name]
     out += [_edit_cone(M, report, h) for h in ("drop", "dup", "double", "unit", "ray", "zero")]
     out += [_edit_equalities(M, report, h) for h in ("drop", "all", "none", "first", "rest")]
     return out
@@ -480,7 +702,13 @@ def _fixed_coordinated(name):
 def _counterexamples(examples, check=None):
     """The (M, report) the checker accepts although the recomputation refutes them."""
     check = check or check_report
-    return [(M, rep) for M, rep in examples if check(M, rep).ok and not _valid_rational(M, rep)]
+    return [(M, rep) for M, rep in examples if check(M, rep).ok and not _valid_first_order(M, rep)]
+
+
+def _valid_first_order(M, report) -> bool:
+    """The recomputation the report's path calls for: fractions, or Q(zeta_360) for irrational M."""
+    rational = not isinstance(report, dict) or report.get("path", "rational") == "rational"
+    return _valid_rational(M, report) if rational else _valid_irrational(M, report)
 
 
 @pytest.mark.parametrize("name", RATIONAL)
@@ -514,6 +742,40 @@ def test_the_property_catches_a_broken_rational_checker(monkeypatch, broken):
     monkeypatch.setattr(rational, broken, (lambda Z, k: True) if broken == "_rank_at_least" else (lambda *a: None))
     found = [ex for name in RATIONAL for ex in _counterexamples(_fixed_coordinated(name))]
     assert found, f"the property did not notice a checker with {broken}"
+
+
+@pytest.mark.parametrize("name", IRRATIONAL)
+def test_fixed_coordinated_irrational_mutants(name):
+    examples = _fixed_coordinated(name)
+    assert _counterexamples(examples) == []
+    assert _valid_irrational(_matrix(name), _report(name))
+    assert any(check_report(M, r).ok and _valid_irrational(M, r) for M, r in examples)
+    assert any(not _valid_irrational(M, r) for M, r in examples)
+
+
+@pytest.mark.parametrize("bits", [16, 64])
+def test_the_property_catches_a_broken_irrational_checker(monkeypatch, bits):
+    """The irrational checker's most important bug class (adversarial finding F7): a near-zero taken for a
+    zero (a separation bound of 16 or 64 bits instead of the proved one)."""
+    import symclosure.verify.irrational as irrational
+
+    monkeypatch.setattr(irrational, "_zero_bits", lambda U, N, D: bits)
+    found = [ex for name in IRRATIONAL for ex in _counterexamples(_fixed_coordinated(name))]
+    assert found, f"the property did not notice an irrational checker with a {bits}-bit zero test"
+
+
+@pytest.mark.parametrize("name", IRRATIONAL)
+def test_coordinated_irrational_mutants(name):
+    M, base = _matrix(name), _report(name)
+
+    @_examples(8)
+    @given(st.one_of(mutants(base).map(lambda m: (M, m)), st.sampled_from(_fixed_coordinated(name))))
+    def run(example):
+        M2, mutant = example
+        if check_report(M2, mutant).ok:
+            assert _valid_first_order(M2, mutant), (M2, mutant)
+
+    run()
 
 
 @pytest.mark.parametrize("name", IRRATIONAL)
