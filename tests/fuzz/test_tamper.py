@@ -27,8 +27,10 @@ variable ``SYMCLOSURE_FUZZ_EXAMPLES``, e.g.::
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import functools
+import io
 import json
 import os
 import re
@@ -1093,4 +1095,14 @@ def test_hostile_files_through_the_command_line(tmp_path_factory, text, suffix, 
         argv = ["check", str(genuine), "--matrix", str(hostile)]
     else:
         argv = ["check", str(genuine), "--system", str(hostile)]
-    assert main(argv) in (1, 2)
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(argv)
+    out, err = out.getvalue(), err.getvalue()
+    assert code in (1, 2), (code, out, err)
+    assert "Traceback" not in out + err
+    if code == 2:  # bad input: ONE line, naming the file
+        assert out == "" and err.count("\n") == 1 and err.endswith("\n"), err
+        assert err.startswith("symclosure: error: ") and hostile.name in err, err
+    else:  # a report that fails its check says so, naming what it checked
+        assert "FAILS" in out and (hostile.name in out or genuine.name in out), out
