@@ -489,12 +489,15 @@ IRRATIONAL = ["irrational_eq55_rotated17", "irrational_rectangle_154", "irration
 @pytest.mark.parametrize("name", RATIONAL)
 def test_tampered_rational_reports(name):
     M, base = _matrix(name), _report(name)
+    found = _counterexamples(_fixed_coordinated(name))  # every run: the fixed coordinated mutants too
+    assert not found, f"accepted, but not a proof: {found[0]}"
 
     @_examples(40)
-    @given(mutants(base))
-    def run(mutant):
-        if check_report(M, mutant).ok:
-            assert _valid_rational(M, mutant), mutant
+    @given(st.one_of(mutants(base).map(lambda m: (M, m)), st.sampled_from(_fixed_coordinated(name))))
+    def run(example):
+        M2, mutant = example
+        if check_report(M2, mutant).ok:
+            assert _valid_rational(M2, mutant), (M2, mutant)
 
     run()
 
@@ -783,6 +786,8 @@ def test_coordinated_irrational_mutants(name):
 @pytest.mark.parametrize("name", IRRATIONAL)
 def test_tampered_irrational_reports(name):
     M, base = _matrix(name), _report(name)
+    found = _counterexamples(_fixed_coordinated(name))  # every run: the fixed coordinated mutants too
+    assert not found, f"accepted, but not a proof: {found[0]}"
 
     @_examples(15)
     @given(mutants(base))
@@ -811,7 +816,27 @@ def _truth(name):
 def _exacts(v, length=None):
     if not isinstance(v, list) or (length is not None and len(v) != length):
         raise _Invalid(f"{v!r} is not a list of {length} numbers")
-    return [sympy.Rational(_exact(x).numerator, _exact(x).denominator) for x in v]
+    return [_rational_expr(x) for x in v]
+
+
+def _rational_expr(x):
+    """An exact rational, also written as an expression ("-(0)", "(1)+1": the order-2 checker reads those)."""
+    try:
+        q = _exact(x)
+        return sympy.Rational(q.numerator, q.denominator)
+    except _Invalid:
+        if not isinstance(x, str) or len(x) > 2000 or x.count("**") > 1:
+            raise
+    try:
+        e = sympy.sympify(x, locals={})
+    except (sympy.SympifyError, TypeError, ValueError, SyntaxError) as exc:
+        raise _Invalid(f"{x!r} is not an exact number") from exc
+    if not isinstance(e, sympy.Basic) or not e.is_number:
+        raise _Invalid(f"{x!r} is not a number")
+    e = e if e.is_Rational else sympy.simplify(e)
+    if not e.is_Rational:
+        raise _Invalid(f"{x!r} is not a rational number")
+    return e
 
 
 def _claims(name, lam, Z):
@@ -834,7 +859,7 @@ def _claims(name, lam, Z):
 
 
 def _same(value, claim) -> bool:
-    return sympy.simplify(sympy.sympify(value) - sympy.Rational(str(_exact(claim)))) == 0
+    return sympy.simplify(sympy.sympify(value) - _rational_expr(claim)) == 0
 
 
 def _contract2(name, report) -> None:
@@ -1034,13 +1059,16 @@ def test_tampered_order2_reports(name):
     system = system_functions(read_system(_system_file(name)))
     base = _report(name)
     assert check_second_order_report(base, system).ok and _valid_order2(name, base)
+    found = _order2_counterexamples(name, _fixed_order2(name))  # every run: the fixed forgeries too
+    assert not found, f"accepted, but not a proof: {found[0]}"
 
     @_examples(6)
     @given(st.one_of(mutants(base), st.sampled_from(_fixed_order2(name))))
     def run(mutant):
         if check_second_order_report(mutant, system).ok:
             assert _valid_order2(name, mutant), mutant
-            assert KNOWN[name] in (None, mutant["verdict"]), mutant
+            # "undetermined" claims only that order 2 does not decide: no contradiction of a known verdict
+            assert mutant["verdict"] in (KNOWN[name], "undetermined") or KNOWN[name] is None, mutant
 
     run()
 
