@@ -601,7 +601,7 @@ def value_bits(e, point: dict, what: str) -> float:
     """A bound on the bits of every exact number made by evaluating ``e`` at ``point``; LimitError beyond MAX_DIGITS.
 
     Each node once: a rational its numerator's and denominator's bits, a variable its value's; a sum the largest
-    term's + log2(terms); a product the sum; a power ``b**(p/q)`` |p| times its base's. ``((x + 1)**2 + 1)**2 ...``
+    term's + log2(terms); a product the sum; a power ``b**(p/q)`` abs(p) times its base's. ``((x + 1)**2 + 1)**2 ...``
     squared 26 times is about 40 million bits at x = 0: refused before anything evaluates it (the verifier has its
     own twin, ``verify.order2._small_at``).
 
