@@ -132,10 +132,6 @@ def mutants(draw, report):
 
 
 # -- independent recomputation ------------------------------------------------------------------
-def _q(x):
-    return Fraction(str(x))
-
-
 def _rank(rows):
     A = [list(r) for r in rows]
     r = 0
