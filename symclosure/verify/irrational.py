@@ -232,6 +232,16 @@ def _hb(e, D):
     raise _NotAlgebraic(str(e))
 
 
+def _row_height(row, D):
+    """(h, L) of one row of algebraic numbers: L the product of its entries' denominator bounds (:func:`_hb`)
+    and h the norm of the conjugate bounds of L * row, an algebraic-integer row. A determinant over rows R is
+    then A / N with N <= prod_R L and every conjugate of A at most prod_R h (Hadamard, on each conjugate
+    matrix; a sub-row's norm is at most the row's): the inputs of :func:`_zero_bits` for a minor."""
+    hb = [_hb(x, D) for x in row]
+    L = math.prod(n for _u, n in hb)
+    return sum(((u * (L // n)) ** 2 for u, n in hb), arb(0)).sqrt(), L
+
+
 def _zero_bits(U, N, D):
     u = U if U > 1 else arb(1)
     return int(((arb(N).log() + (D - 1) * u.log()) / arb(2).log()).upper().ceil().unique_fmpz()) + 1
@@ -322,10 +332,8 @@ class _Oracle:
         def bound():
             H, N = arb(1), 1
             for row in A:
-                hb = [_hb(x, D) for x in row]
-                L = math.prod(n for _u, n in hb)
-                H *= sum(((u * (L // n)) ** 2 for u, n in hb), arb(0)).sqrt()
-                N *= L
+                h, L = _row_height(row, D)
+                H, N = H * h, N * L
             return _zero_bits(arb(H.upper()), N, D)
 
         bits = _at(64, bound) if D is not None else None

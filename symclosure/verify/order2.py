@@ -69,7 +69,7 @@ from symclosure.verify.expressions import MAX_ALGEBRAIC_DEGREE, MAX_DIGITS, pars
 from symclosure.verify.fields import check_model
 from symclosure.verify.inputs import MAX_ECHO, echo
 from symclosure.verify.irrational import (LIMIT_BITS, MAX_BALL_WORK, _at, _ball, _hb, _nodes, _NotAlgebraic, _Oracle,
-                                          _pivots, _zero_bits)
+                                          _pivots, _row_height, _zero_bits)
 
 __all__ = ["MAX_ELIMINATION_NODES", "MAX_EXACT_MINOR", "MAX_EXPANSION_TERMS", "MAX_INTERVAL_NODES", "MAX_ORDER2_CONSTRAINTS", "MAX_ORDER2_VARIABLES",
            "MAX_SERIES_NODES", "MAX_SERIES_WORK", "MAX_SUBSTITUTED_NODES", "MAX_TAYLOR_ORDER", "MAX_TEXT_CHARS", "SecondOrderCheck",
@@ -538,10 +538,8 @@ def _zero_bits_of(A, c=0):
     def bound():
         H, N = arb(1), 1
         for row in A:
-            hb = [_hb(x, D) for x in row]
-            L = math.prod(n for _u, n in hb)
-            H *= sum(((u * (L // n)) ** 2 for u, n in hb), arb(0)).sqrt()
-            N *= L
+            h, L = _row_height(row, D)
+            H, N = H * h, N * L
             if N.bit_length() > 4 * LIMIT_BITS:  # no zero is provable at LIMIT_BITS bits anyway
                 raise _NotAlgebraic("a denominator bound beyond 4 LIMIT_BITS bits")
         uc, nc = _hb(c, D)
@@ -565,11 +563,10 @@ def _row_bounds(A):
     def bound():
         out = []
         for row in A:
-            hb = [_hb(x, D) for x in row]
-            L = math.prod(n for _u, n in hb)
+            h, L = _row_height(row, D)
             if L.bit_length() > 4 * LIMIT_BITS:
                 raise _NotAlgebraic("a denominator bound beyond 4 LIMIT_BITS bits")
-            out.append((arb(sum(((u * (L // n)) ** 2 for u, n in hb), arb(0)).sqrt().upper()), L))
+            out.append((arb(h.upper()), L))
         return out
     try:
         return D, _at(64, bound)
